@@ -1,0 +1,19 @@
+// saltation: DEM simulation of wind-blown sand and its saturation (Pähtz et al., GRL 2015).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+int main(int argc, char** argv) {
+  CLI::App app{"saltation: grain-by-grain simulation of wind-blown sand and its saturation"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(SALTATION_VERSION) + " (" SALTATION_GIT_COMMIT ")");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "saltation: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

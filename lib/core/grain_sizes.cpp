@@ -1,0 +1,21 @@
+#include "core/grain_sizes.hpp"
+
+#include <cmath>
+
+namespace saltation::core {
+
+double sample_diameter(const GrainSizeParams& params, Rng& rng) {
+  for (;;) {
+    const double z = standard_normal(rng);
+    if (std::abs(z) <= params.truncation_sigmas)
+      return params.mean_diameter * (1.0 + params.relative_std * z);
+  }
+}
+
+std::vector<double> sample_diameters(const GrainSizeParams& params, std::size_t n, Rng& rng) {
+  std::vector<double> d(n);
+  for (auto& x : d) x = sample_diameter(params, rng);
+  return d;
+}
+
+}  // namespace saltation::core
