@@ -1,1 +1,8 @@
-add_subdirectory(core)
+# Components form a tree (see ARCHITECTURE.md); each folder defines saltation::<name>.
+set(SALTATION_COMPONENTS core neighbor contact integrate wind io analysis sim ensemble)
+foreach(component IN LISTS SALTATION_COMPONENTS)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
+    add_subdirectory(${component})
+  endif()
+endforeach()
+set(SALTATION_COMPONENTS ${SALTATION_COMPONENTS} PARENT_SCOPE)
