@@ -1,0 +1,283 @@
+#include "analysis/nonlinear_fit.hpp"
+
+#include <gsl/gsl_cdf.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_multifit_nlinear.h>
+#include <gsl/gsl_vector.h>
+
+#include <Eigen/SVD>
+#include <cmath>
+#include <exception>
+#include <fmt/core.h>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+
+namespace saltation::analysis {
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+// GSL's default handler aborts the process; a fit that fails must be a status instead.
+// gsl_set_error_handler_off writes a global, so it happens exactly once.
+void disable_gsl_abort() {
+  static std::once_flag once;
+  std::call_once(once, [] { gsl_set_error_handler_off(); });
+}
+
+struct Problem {
+  const FitModel* model;
+  std::span<const double> x, y, sigma;
+  std::size_t p;
+  std::string error;  // first exception thrown by the model (C frames must not unwind)
+};
+
+double inverse_sigma(const Problem& pr, std::size_t i) {
+  return pr.sigma.empty() ? 1.0 : 1.0 / pr.sigma[i];
+}
+
+// Weighted residual r_i = (f(x_i) − y_i)/σ_i. The weights are applied here, not through
+// gsl_multifit_nlinear_winit, so that f, J and the covariance all see the same scaling.
+int residual_callback(const gsl_vector* params, void* data, gsl_vector* f) {
+  auto& pr = *static_cast<Problem*>(data);
+  const std::span<const double> b(params->data, pr.p);
+  try {
+    for (std::size_t i = 0; i < pr.x.size(); ++i)
+      gsl_vector_set(f, i, (pr.model->value(b, pr.x[i]) - pr.y[i]) * inverse_sigma(pr, i));
+  } catch (const std::exception& e) {
+    if (pr.error.empty()) pr.error = e.what();
+    return GSL_EBADFUNC;
+  }
+  return GSL_SUCCESS;
+}
+
+int jacobian_callback(const gsl_vector* params, void* data, gsl_matrix* jac) {
+  auto& pr = *static_cast<Problem*>(data);
+  const std::span<const double> b(params->data, pr.p);
+  std::vector<double> grad(pr.p);
+  try {
+    for (std::size_t i = 0; i < pr.x.size(); ++i) {
+      pr.model->gradient(b, pr.x[i], grad);
+      for (std::size_t k = 0; k < pr.p; ++k)
+        gsl_matrix_set(jac, i, k, grad[k] * inverse_sigma(pr, i));
+    }
+  } catch (const std::exception& e) {
+    if (pr.error.empty()) pr.error = e.what();
+    return GSL_EBADFUNC;
+  }
+  return GSL_SUCCESS;
+}
+
+const gsl_multifit_nlinear_trs* trust_region(TrustRegionMethod m) {
+  switch (m) {
+    case TrustRegionMethod::levenberg_marquardt: return gsl_multifit_nlinear_trs_lm;
+    case TrustRegionMethod::levenberg_marquardt_geodesic: return gsl_multifit_nlinear_trs_lmaccel;
+    case TrustRegionMethod::dogleg: return gsl_multifit_nlinear_trs_dogleg;
+    case TrustRegionMethod::double_dogleg: return gsl_multifit_nlinear_trs_ddogleg;
+    case TrustRegionMethod::subspace_2d: return gsl_multifit_nlinear_trs_subspace2D;
+  }
+  return gsl_multifit_nlinear_trs_lm;
+}
+
+struct WorkspaceDeleter {
+  void operator()(gsl_multifit_nlinear_workspace* w) const { gsl_multifit_nlinear_free(w); }
+};
+
+std::string check_input(const FitModel& model, std::span<const double> x,
+                        std::span<const double> y, std::span<const double> sigma,
+                        std::span<const double> initial) {
+  if (!model.value) return "model.value is empty";
+  if (initial.empty()) return "initial has no parameters (need at least 1)";
+  if (x.size() != y.size())
+    return fmt::format("x has {} points but y has {} (must match)", x.size(), y.size());
+  if (!sigma.empty() && sigma.size() != y.size())
+    return fmt::format("sigma has {} entries but y has {} (must match, or be empty)",
+                       sigma.size(), y.size());
+  if (x.size() <= initial.size())
+    return fmt::format("{} points for {} parameters (need more points than parameters)",
+                       x.size(), initial.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i]) || !std::isfinite(y[i]))
+      return fmt::format("point {} is not finite (x = {}, y = {})", i, x[i], y[i]);
+    if (!sigma.empty() && !(sigma[i] > 0.0 && std::isfinite(sigma[i])))
+      return fmt::format("sigma[{}] = {} (must be finite and > 0)", i, sigma[i]);
+  }
+  for (std::size_t k = 0; k < initial.size(); ++k)
+    if (!std::isfinite(initial[k])) return fmt::format("initial[{}] = {} (must be finite)", k, initial[k]);
+  return {};
+}
+
+}  // namespace
+
+const char* to_string(FitStatus status) {
+  switch (status) {
+    case FitStatus::converged: return "converged";
+    case FitStatus::max_iterations: return "max_iterations";
+    case FitStatus::no_progress: return "no_progress";
+    case FitStatus::singular_jacobian: return "singular_jacobian";
+    case FitStatus::non_finite: return "non_finite";
+    case FitStatus::model_error: return "model_error";
+    case FitStatus::invalid_input: return "invalid_input";
+  }
+  return "unknown";
+}
+
+std::vector<std::string> FitOptions::validate() const {
+  std::vector<std::string> problems;
+  if (max_iterations < 1)
+    problems.push_back(fmt::format("max_iterations = {} (must be >= 1)", max_iterations));
+  if (!(step_tolerance > 0.0 && step_tolerance < 1.0))
+    problems.push_back(fmt::format("step_tolerance = {} (must be in (0, 1))", step_tolerance));
+  if (!(gradient_tolerance > 0.0 && gradient_tolerance < 1.0))
+    problems.push_back(fmt::format("gradient_tolerance = {} (must be in (0, 1))", gradient_tolerance));
+  if (!(function_tolerance >= 0.0 && function_tolerance < 1.0))
+    problems.push_back(fmt::format("function_tolerance = {} (must be in [0, 1))", function_tolerance));
+  if (!(confidence_level > 0.0 && confidence_level < 1.0))
+    problems.push_back(fmt::format("confidence_level = {} (must be in (0, 1))", confidence_level));
+  if (!(singular_tolerance > 0.0 && singular_tolerance < 1.0))
+    problems.push_back(fmt::format("singular_tolerance = {} (must be in (0, 1))", singular_tolerance));
+  return problems;
+}
+
+double student_t_quantile(double level, int dof) {
+  if (dof < 1 || !(level > 0.0 && level < 1.0)) return nan;
+  return gsl_cdf_tdist_Pinv(0.5 + 0.5 * level, static_cast<double>(dof));
+}
+
+FitSummary fit_curve(const FitModel& model, std::span<const double> x, std::span<const double> y,
+                     std::span<const double> sigma, std::span<const double> initial,
+                     const FitOptions& options) {
+  if (const auto problems = options.validate(); !problems.empty()) {
+    std::string all = "invalid FitOptions:";
+    for (const auto& p : problems) all += " " + p + ";";
+    throw std::invalid_argument(all);
+  }
+  disable_gsl_abort();
+
+  FitSummary s;
+  s.confidence_level = options.confidence_level;
+  s.estimates.assign(initial.begin(), initial.end());
+  s.points = static_cast<int>(x.size());
+  s.dof = static_cast<int>(x.size()) - static_cast<int>(initial.size());
+  if (auto msg = check_input(model, x, y, sigma, initial); !msg.empty()) {
+    s.status = FitStatus::invalid_input;
+    s.message = std::move(msg);
+    return s;
+  }
+
+  const std::size_t n = x.size(), p = initial.size();
+  Problem pr{&model, x, y, sigma, p, {}};
+  gsl_multifit_nlinear_fdf fdf{};
+  fdf.f = residual_callback;
+  fdf.df = model.gradient ? jacobian_callback : nullptr;
+  fdf.fvv = nullptr;
+  fdf.n = n;
+  fdf.p = p;
+  fdf.params = &pr;
+
+  gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
+  params.trs = trust_region(options.method);
+  params.fdtype = GSL_MULTIFIT_NLINEAR_CTRDIFF;
+  std::unique_ptr<gsl_multifit_nlinear_workspace, WorkspaceDeleter> w(
+      gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, n, p));
+  if (!w) {
+    s.status = FitStatus::invalid_input;
+    s.message = "GSL could not allocate the workspace";
+    return s;
+  }
+  gsl_vector_const_view x0 = gsl_vector_const_view_array(initial.data(), p);
+  int status = gsl_multifit_nlinear_init(&x0.vector, &fdf, w.get());
+  int info = 0;
+  if (status == GSL_SUCCESS)
+    status = gsl_multifit_nlinear_driver(static_cast<std::size_t>(options.max_iterations),
+                                         options.step_tolerance, options.gradient_tolerance,
+                                         options.function_tolerance, nullptr, nullptr, &info, w.get());
+  s.iterations = static_cast<int>(gsl_multifit_nlinear_niter(w.get()));
+  s.function_evaluations = static_cast<int>(fdf.nevalf);
+  s.jacobian_evaluations = static_cast<int>(fdf.nevaldf);
+  const gsl_vector* b = gsl_multifit_nlinear_position(w.get());
+  for (std::size_t k = 0; k < p; ++k) s.estimates[k] = gsl_vector_get(b, k);
+
+  if (!pr.error.empty()) {
+    s.status = FitStatus::model_error;
+    s.message = "the model threw: " + pr.error;
+    return s;
+  }
+  if (status == GSL_EMAXITER) {
+    s.status = FitStatus::max_iterations;
+    s.message = fmt::format("no convergence within max_iterations = {}", options.max_iterations);
+  } else if (status == GSL_ENOPROG) {
+    s.status = FitStatus::no_progress;
+    s.message = "the trust region found no step that decreases the residual";
+  } else if (status != GSL_SUCCESS) {
+    s.status = FitStatus::non_finite;
+    s.message = fmt::format("GSL: {}", gsl_strerror(status));
+  } else {
+    s.status = FitStatus::converged;
+    s.message = info == 1 ? "converged: small step" : "converged: small gradient";
+  }
+
+  // Residuals and χ² at the final point, recomputed from the model, unweighted and weighted.
+  s.residuals.resize(n);
+  const std::span<const double> best(s.estimates);
+  double chi2 = 0.0, rss = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = y[i] - model.value(best, x[i]);
+    s.residuals[i] = r;
+    rss += r * r;
+    const double rw = r * inverse_sigma(pr, i);
+    chi2 += rw * rw;
+  }
+  s.chi_square = chi2;
+  s.residual_sum_of_squares = rss;
+  s.residual_std = std::sqrt(chi2 / s.dof);
+  s.t_quantile = student_t_quantile(options.confidence_level, s.dof);
+  if (!std::isfinite(chi2)) {
+    s.status = FitStatus::non_finite;
+    s.message = "the model is not finite at the final parameters";
+  }
+
+  // Covariance from the weighted Jacobian at the solution, by SVD so that a rank-deficient
+  // problem is detected rather than inverted: C = V Σ⁻² Vᵀ (× s² when scaled).
+  s.covariance = Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(p), static_cast<Eigen::Index>(p), nan);
+  s.standard_errors.assign(p, nan);
+  s.lower.assign(p, nan);
+  s.upper.assign(p, nan);
+  const gsl_matrix* jac = gsl_multifit_nlinear_jac(w.get());
+  Eigen::MatrixXd J(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(p));
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < p; ++k)
+      J(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = gsl_matrix_get(jac, i, k);
+  if (!J.allFinite()) {
+    if (s.status == FitStatus::converged) {
+      s.status = FitStatus::non_finite;
+      s.message = "the Jacobian is not finite at the final parameters";
+    }
+    return s;
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinV);
+  const auto& sv = svd.singularValues();
+  if (!(sv(sv.size() - 1) > options.singular_tolerance * sv(0))) {
+    if (s.status == FitStatus::converged) {
+      s.status = FitStatus::singular_jacobian;
+      s.message = fmt::format("JᵀWJ is singular (singular values {} .. {}): parameters not identifiable",
+                              sv(0), sv(sv.size() - 1));
+    }
+    return s;
+  }
+  const Eigen::MatrixXd V = svd.matrixV();
+  const Eigen::VectorXd inv2 = sv.array().square().inverse();
+  s.covariance = V * inv2.asDiagonal() * V.transpose();
+  if (options.covariance == CovarianceScaling::residual_variance)
+    s.covariance *= chi2 / s.dof;
+  for (std::size_t k = 0; k < p; ++k) {
+    const auto kk = static_cast<Eigen::Index>(k);
+    s.standard_errors[k] = std::sqrt(s.covariance(kk, kk));
+    s.lower[k] = s.estimates[k] - s.t_quantile * s.standard_errors[k];
+    s.upper[k] = s.estimates[k] + s.t_quantile * s.standard_errors[k];
+  }
+  return s;
+}
+
+}  // namespace saltation::analysis
