@@ -1,0 +1,2 @@
+saltation_add_unit_test(test_io SOURCES test_h5_file.cpp
+                        DEPS saltation::io)
