@@ -1,0 +1,100 @@
+#include "sim/recorder.hpp"
+
+#include <cmath>
+#include <fmt/core.h>
+
+#include "wind/bed_height.hpp"
+
+namespace saltation::sim {
+
+void TimeSeries::append(const std::string& name, double value, const std::string& unit) {
+  auto [it, inserted] = columns.try_emplace(name);
+  if (inserted) {
+    names.push_back(name);
+    units[name] = unit;
+  }
+  it->second.push_back(value);
+}
+
+std::size_t TimeSeries::length() const {
+  return names.empty() ? 0 : columns.at(names.front()).size();
+}
+
+Recorder::Recorder(const SimulationConfig& config)
+    : config_(config),
+      profile_bins_(static_cast<std::size_t>(
+          std::ceil(config.measurement.profile_top_diameters / config.measurement.profile_bin_diameters))) {
+  profiles_.bin_height = config.measurement.profile_bin_diameters * config.grains.sizes.mean_diameter;
+}
+
+std::array<double, 3> bed_heights_all_definitions(const Simulation& sim) {
+  std::array<double, 3> h{};
+  const double d = sim.config().grains.sizes.mean_diameter;
+  const wind::BedHeightDefinition definitions[3] = {wind::BedHeightDefinition::SolidFraction,
+                                                    wind::BedHeightDefinition::Wind,
+                                                    wind::BedHeightDefinition::Geometric};
+  for (int k = 0; k < 3; ++k) {
+    wind::BedHeightParams params = sim.config().bed_height;
+    params.definition = definitions[k];
+    h[static_cast<std::size_t>(k)] = wind::bed_height(sim.state(), sim.box(), params, d, &sim.wind());
+  }
+  return h;
+}
+
+void Recorder::sample(Simulation& sim) {
+  const auto& state = sim.state();
+  const auto& box = sim.box();
+  const double d = config_.grains.sizes.mean_diameter;
+  const StepDiagnostics diag = sim.take_diagnostics();
+  const auto heights = bed_heights_all_definitions(sim);
+
+  series_.append("time", sim.time(), "s");
+  series_.append("bed_height", sim.bed_height(), "m");
+  for (int k = 0; k < kSelectionCount; ++k) {
+    const std::string name(kSelectionNames[static_cast<std::size_t>(k)]);
+    const bool fast = (k == static_cast<int>(Selection::Fast));
+    // "Fast" grains are counted above the bed the dynamics use, with a speed threshold.
+    const double h = fast ? sim.bed_height() : heights[static_cast<std::size_t>(k)];
+    const Transport t = measure_transport(state, box, h,
+                                          fast ? config_.measurement.fast_grain_threshold : 0.0);
+    if (!fast) series_.append("bed_height_" + name, h, "m");
+    series_.append("M_" + name, t.mass, "kg/m^2");
+    series_.append("Q_" + name, t.flux, "kg/(m s)");
+    series_.append("V_" + name, t.mass > 0 ? t.flux / t.mass : 0.0, "m/s");
+    series_.append("Mvx2_" + name, t.second_moment, "kg/s^2");
+    series_.append("grains_" + name, static_cast<double>(t.grains), "1");
+  }
+  // M, Q, V without suffix: above the bed height the dynamics use.
+  const Transport t = measure_transport(state, box, sim.bed_height(), 0.0);
+  series_.append("M", t.mass, "kg/m^2");
+  series_.append("Q", t.flux, "kg/(m s)");
+  series_.append("V", t.mass > 0 ? t.flux / t.mass : 0.0, "m/s");
+  series_.append("grains_above_bed", static_cast<double>(t.grains), "1");
+
+  series_.append("max_overlap_ratio", diag.max_overlap_ratio, "1");
+  series_.append("deep_overlaps", static_cast<double>(diag.deep_overlaps), "1");
+  series_.append("imaginary_root_cells", static_cast<double>(diag.imaginary_root_cells), "1");
+  const double steps = std::max<double>(1.0, static_cast<double>(diag.steps));
+  series_.append("wind_sweeps_mean", static_cast<double>(diag.wind_sweeps) / steps, "1");
+  series_.append("wind_sweeps_max", static_cast<double>(diag.max_wind_sweeps), "1");
+  series_.append("neighbor_rebuilds", static_cast<double>(diag.neighbor_rebuilds), "1");
+  series_.append("fluid_bed_stress", sim.wind().fluid_bed_stress(), "Pa");
+  for (const double zd : config_.measurement.wind_probe_diameters) {
+    series_.append(fmt::format("wind_at_{:g}d", zd), sim.wind().wind_speed(sim.bed_height() + zd * d),
+                   "m/s");
+  }
+}
+
+void Recorder::sample_profiles(const Simulation& sim) {
+  Profiles p = measure_profiles(sim.state(), sim.box(), profiles_.bin_height, profile_bins_);
+  for (std::size_t b = 0; b < profile_bins_; ++b)
+    p.wind[b] = sim.wind().wind_speed((static_cast<double>(b) + 0.5) * profiles_.bin_height);
+  profiles_.times.push_back(sim.time());
+  profiles_.bed_heights.push_back(sim.bed_height());
+  profiles_.density.push_back(std::move(p.density));
+  profiles_.momentum.push_back(std::move(p.momentum));
+  profiles_.second_moment.push_back(std::move(p.second_moment));
+  profiles_.wind.push_back(std::move(p.wind));
+}
+
+}  // namespace saltation::sim

@@ -1,0 +1,56 @@
+#pragma once
+// Samples a running Simulation into named time series and vertical profiles
+// (model.md §8; the output layout is documented in docs/output-format.md).
+#include <map>
+#include <string>
+#include <vector>
+
+#include "sim/measurements.hpp"
+#include "sim/simulation.hpp"
+
+namespace saltation::sim {
+
+/// Named columns of equal length, one entry per sample. Plain data so that it can be
+/// checkpointed and written as it is.
+struct TimeSeries {
+  std::vector<std::string> names;            ///< in recording order
+  std::map<std::string, std::vector<double>> columns;
+  std::map<std::string, std::string> units;  ///< per column
+
+  void append(const std::string& name, double value, const std::string& unit);
+  [[nodiscard]] std::size_t length() const;
+};
+
+/// Profiles taken at a coarser interval: rows = profile times, columns = height bins.
+struct ProfileSeries {
+  std::vector<double> times;                  ///< [s]
+  std::vector<double> bed_heights;            ///< h at each profile time [m]
+  double bin_height = 0.0;                    ///< [m]
+  std::vector<std::vector<double>> density, momentum, second_moment, wind;
+};
+
+class Recorder {
+ public:
+  explicit Recorder(const SimulationConfig& config);
+
+  /// Records one sample of the time series (and takes the simulation's diagnostics).
+  void sample(Simulation& sim);
+  /// Records one set of vertical profiles.
+  void sample_profiles(const Simulation& sim);
+
+  [[nodiscard]] const TimeSeries& series() const { return series_; }
+  [[nodiscard]] const ProfileSeries& profiles() const { return profiles_; }
+  TimeSeries& series() { return series_; }
+  ProfileSeries& profiles() { return profiles_; }
+
+ private:
+  SimulationConfig config_;
+  std::size_t profile_bins_;
+  TimeSeries series_;
+  ProfileSeries profiles_;
+};
+
+/// h by every definition of model.md §6 for the current state, indexed like Selection.
+[[nodiscard]] std::array<double, 3> bed_heights_all_definitions(const Simulation& sim);
+
+}  // namespace saltation::sim

@@ -1,0 +1,88 @@
+#include "sim/run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fmt/core.h>
+#include <stdexcept>
+
+#include "core/random.hpp"
+#include "sim/launch.hpp"
+
+namespace saltation::sim {
+namespace {
+
+std::uint64_t steps_for(double interval, double dt) {
+  return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval / dt)));
+}
+
+}  // namespace
+
+std::filesystem::path checkpoint_path(const RunOptions& options) {
+  if (!options.checkpoint.empty()) return options.checkpoint;
+  return std::filesystem::path(options.output.string() + ".checkpoint.h5");
+}
+
+RunOutcome run_sample(const SimulationConfig& config, const PreparedBed& bed, const RunOptions& options) {
+  const auto checkpoint = checkpoint_path(options);
+  Recorder recorder(config);
+  std::unique_ptr<Simulation> sim;
+  if (options.resume && std::filesystem::exists(checkpoint)) {
+    Checkpoint c = load_checkpoint(checkpoint);
+    if (c.config_toml != options.provenance.config_toml) {
+      throw std::runtime_error(fmt::format(
+          "{}: the checkpoint was written with a different configuration; resume it with the "
+          "same configuration file, or delete the checkpoint to start afresh",
+          checkpoint.string()));
+    }
+    sim = std::make_unique<Simulation>(config, std::move(c.state), Forcing::Wind, c.resume);
+    recorder.series() = std::move(c.series);
+    recorder.profiles() = std::move(c.profiles);
+  } else {
+    core::ParticleState state = bed.state;
+    core::Rng rng(core::derive_seed(config.run.seed, 1 + config.run.sample));
+    launch_grains(state, config, bed.bed_height, rng);
+    sim = std::make_unique<Simulation>(config, std::move(state), Forcing::Wind);
+    recorder.sample(*sim);
+    recorder.sample_profiles(*sim);
+  }
+
+  const double dt = sim->time_step();
+  const auto& t = config.time;
+  const std::uint64_t end_step = static_cast<std::uint64_t>(std::llround(t.end_time / dt));
+  const std::uint64_t sample_every = steps_for(t.sample_interval, dt);
+  const std::uint64_t profile_every = steps_for(t.profile_interval, dt);
+  const std::uint64_t checkpoint_every = steps_for(t.checkpoint_interval, dt);
+
+  using clock = std::chrono::steady_clock;
+  const auto wall_start = clock::now();
+  auto last_report = wall_start;
+  const std::uint64_t first_step = sim->step_count();
+
+  while (sim->step_count() < end_step) {
+    sim->step();
+    const std::uint64_t s = sim->step_count();
+    if (s % sample_every != 0) continue;
+    recorder.sample(*sim);
+    if (s % profile_every == 0) recorder.sample_profiles(*sim);
+    const bool stop = options.stop_requested && options.stop_requested->load();
+    if (stop || s % checkpoint_every == 0) save_checkpoint(checkpoint, *sim, recorder, options.provenance);
+    if (stop) return RunOutcome::Interrupted;
+    const auto now = clock::now();
+    if (options.progress && now - last_report >= std::chrono::seconds(1)) {
+      last_report = now;
+      const double wall = std::chrono::duration<double>(now - wall_start).count();
+      const double rate = static_cast<double>(s - first_step) / wall;
+      options.progress(RunProgress{.time = sim->time(), .end_time = t.end_time,
+                                   .steps_per_second = rate,
+                                   .seconds_left = static_cast<double>(end_step - s) / rate,
+                                   .grains = sim->state().size()});
+    }
+  }
+  Provenance provenance = options.provenance;
+  provenance.end_time = utc_now();
+  write_run_output(options.output, *sim, recorder, provenance);
+  std::filesystem::remove(checkpoint);
+  return RunOutcome::Completed;
+}
+
+}  // namespace saltation::sim

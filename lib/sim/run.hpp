@@ -1,0 +1,44 @@
+#pragma once
+// One saltation sample from a prepared bed to the configured end time, with checkpoints,
+// resumption and progress. The library never prints: progress goes to a callback.
+#include <atomic>
+#include <filesystem>
+#include <functional>
+
+#include "sim/run_files.hpp"
+
+namespace saltation::sim {
+
+struct RunProgress {
+  double time = 0.0;             ///< simulated time reached [s]
+  double end_time = 0.0;         ///< [s]
+  double steps_per_second = 0.0; ///< wall-clock rate since the (re)start [1/s]
+  double seconds_left = 0.0;     ///< estimated wall time to the end [s]
+  std::size_t grains = 0;        ///< [-]
+};
+
+struct RunOptions {
+  std::filesystem::path output;      ///< the run's HDF5 output (written at the end)
+  std::filesystem::path checkpoint;  ///< empty: output with ".checkpoint.h5" appended
+  bool resume = false;               ///< continue from the checkpoint if there is one
+  const std::atomic<bool>* stop_requested = nullptr;  ///< e.g. set by SIGINT/SIGTERM
+  std::function<void(const RunProgress&)> progress;   ///< called about once a wall second
+  Provenance provenance;
+};
+
+enum class RunOutcome {
+  Completed,    ///< output written, checkpoint removed
+  Interrupted,  ///< stop requested: checkpoint written at the last sample, no output
+};
+
+/// The checkpoint path a run with these options uses.
+[[nodiscard]] std::filesystem::path checkpoint_path(const RunOptions& options);
+
+/// Runs sample config.run.sample from `bed`: launches the grains (random stream
+/// derive_seed(run.seed, 1 + run.sample)) and steps to time.end_time, sampling every
+/// time.sample_interval. Checkpoints fall on sample steps, so that a resumed run is
+/// bit-identical to an uninterrupted one. On a numerical blow-up the exception
+/// propagates and the last good checkpoint stays in place.
+RunOutcome run_sample(const SimulationConfig& config, const PreparedBed& bed, const RunOptions& options);
+
+}  // namespace saltation::sim

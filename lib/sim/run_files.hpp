@@ -1,0 +1,52 @@
+#pragma once
+// Reading and writing what a run leaves on disk: the prepared bed, the checkpoint and the
+// run's output (layout: docs/output-format.md). Every file is written to a temporary and
+// renamed into place (io::H5File), so a crash never leaves a half-written file.
+#include <filesystem>
+#include <string>
+
+#include "core/particle_state.hpp"
+#include "sim/bed_preparation.hpp"
+#include "sim/recorder.hpp"
+#include "sim/simulation.hpp"
+
+namespace saltation::sim {
+
+/// Who made a file and with what; written under /provenance of every file.
+struct Provenance {
+  std::string config_toml;   ///< the complete configuration the run used
+  std::string version;
+  std::string git_commit;
+  std::string compiler;
+  std::string build_type;
+  std::string compile_flags;
+  std::string command_line;
+  std::string start_time;    ///< ISO 8601, UTC
+  std::string end_time;      ///< ISO 8601, UTC (empty while running)
+};
+
+/// Current UTC time as ISO 8601.
+[[nodiscard]] std::string utc_now();
+
+void save_bed(const std::filesystem::path& path, const PreparedBed& bed, const Provenance& provenance);
+/// Throws std::runtime_error naming the file and what is missing or malformed.
+[[nodiscard]] PreparedBed load_bed(const std::filesystem::path& path);
+
+/// A checkpoint: everything a resumed run needs to continue bit-identically.
+struct Checkpoint {
+  core::ParticleState state;
+  ResumeState resume;
+  TimeSeries series;
+  ProfileSeries profiles;
+  std::string config_toml;
+};
+
+void save_checkpoint(const std::filesystem::path& path, const Simulation& sim, const Recorder& recorder,
+                     const Provenance& provenance);
+[[nodiscard]] Checkpoint load_checkpoint(const std::filesystem::path& path);
+
+/// The run's output: time series, profiles, final state, diagnostics and provenance.
+void write_run_output(const std::filesystem::path& path, const Simulation& sim,
+                      const Recorder& recorder, const Provenance& provenance);
+
+}  // namespace saltation::sim

@@ -1,0 +1,167 @@
+#include "sim/simulation.hpp"
+
+#include <cmath>
+#include <fmt/core.h>
+#include <stdexcept>
+
+#include "contact/restitution.hpp"
+#include "integrate/verlet.hpp"
+#include "wind/bed_height.hpp"
+
+namespace saltation::sim {
+
+core::PeriodicBox make_box(const SimulationConfig& config) {
+  const GeometryParams g = resolve_geometry(config.geometry);
+  const double d = config.grains.sizes.mean_diameter;
+  return core::PeriodicBox{.length_x = g.length_x_diameters * d,
+                           .length_y = g.length_y_diameters * d,
+                           .height = g.height_diameters * d};
+}
+
+double time_step_of(const SimulationConfig& config) {
+  const auto& s = config.grains.sizes;
+  const double d_min = s.mean_diameter * (1.0 - s.truncation_sigmas * s.relative_std);
+  const double m_min = core::sphere_mass(d_min, config.grains.density);
+  return integrate::time_step_for(config.contact, m_min, config.time.steps_per_collision);
+}
+
+namespace {
+// Neighbour skin: large enough that the list is rebuilt rarely in the bed, small enough
+// that the candidate list stays short. A fifth of a diameter is LAMMPS's usual choice.
+constexpr double kSkinDiameters = 0.2;
+
+std::uint64_t steps_in(double interval, double dt) {
+  return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval / dt)));
+}
+}  // namespace
+
+Simulation::Simulation(const SimulationConfig& config, core::ParticleState state, Forcing forcing)
+    : Simulation(config, std::move(state), forcing, NoInitialForces{}) {
+  update_bed_height();
+  compute_forces();
+}
+
+Simulation::Simulation(const SimulationConfig& config, core::ParticleState state, Forcing forcing,
+                       NoInitialForces)
+    : config_(config),
+      box_(make_box(config)),
+      state_(std::move(state)),
+      forcing_(forcing),
+      dt_(time_step_of(config)),
+      law_(contact::make_contact_law(config.contact, dt_,
+                                     core::sphere_mass(config.grains.sizes.mean_diameter,
+                                                       config.grains.density))),
+      neighbors_(kSkinDiameters * config.grains.sizes.mean_diameter),
+      wind_(config.wind, box_),
+      bed_height_every_(steps_in(config.time.bed_height_interval, dt_)) {
+  if (config.run.bottom_layer == BottomLayer::Fixed) {
+    const double z_fix = config.run.fixed_layer_height_diameters * config.grains.sizes.mean_diameter;
+    for (std::uint32_t i = 0; i < state_.size(); ++i)
+      if (state_.position(2, i) < z_fix) fixed_grains_.push_back(i);
+  }
+}
+
+Simulation::Simulation(const SimulationConfig& config, core::ParticleState state, Forcing forcing,
+                       const ResumeState& resume)
+    : Simulation(config, std::move(state), forcing, NoInitialForces{}) {
+  time_ = resume.time;
+  step_ = resume.step;
+  bed_height_ = resume.bed_height;
+  next_bed_height_step_ = resume.next_bed_height_step;
+  wind_.restore_state(resume.wind_state);
+}
+
+// The step of model.md §3 in kick–drift–kick form: the half-step velocity v + Δt a/2 is
+// what the dashpot and the drag see.
+void Simulation::step() {
+  integrate::kick(state_.velocity, state_.force, state_.inv_mass, 0.5 * dt_);
+  hold_fixed_grains();
+  integrate::drift(state_.position, state_.velocity, dt_);
+  for (Eigen::Index i = 0; i < state_.position.cols(); ++i) box_.wrap(state_.position.col(i));
+  time_ += dt_;
+  ++step_;
+  if (step_ >= next_bed_height_step_) update_bed_height();
+  compute_forces();
+  integrate::kick(state_.velocity, state_.force, state_.inv_mass, 0.5 * dt_);
+  hold_fixed_grains();
+  ++diagnostics_.steps;
+  check_sanity();
+}
+
+void Simulation::compute_forces() {
+  if (neighbors_.update(state_, box_)) ++diagnostics_.neighbor_rebuilds;
+  state_.force.setZero();
+  state_.force.row(2) = -config_.grains.gravity * state_.mass.transpose();
+  contact::ContactStats stats;
+  contact::accumulate_contact_forces(state_, state_.velocity, neighbors_.pairs(), box_, law_,
+                                     state_.force, stats);
+  contact::accumulate_wall_forces(state_, state_.velocity, box_, law_, state_.force, stats);
+  diagnostics_.max_overlap_ratio = std::max(diagnostics_.max_overlap_ratio, stats.max_overlap_ratio);
+  diagnostics_.deep_overlaps += stats.deep_overlaps;
+  if (forcing_ == Forcing::Wind) {
+    const wind::WindStepReport report =
+        wind_.apply(state_, state_.velocity, bed_height_, time_, state_.force);
+    diagnostics_.imaginary_root_cells += report.imaginary_root_cells;
+    diagnostics_.wind_sweeps += report.sweeps;
+    diagnostics_.max_wind_sweeps =
+        std::max<std::uint64_t>(diagnostics_.max_wind_sweeps, report.sweeps);
+  }
+}
+
+void Simulation::update_bed_height() {
+  // Bed preparation has no wind, so nothing depends on h there.
+  if (forcing_ != Forcing::Wind) return;
+  bed_height_ = wind::bed_height(state_, box_, config_.bed_height, config_.grains.sizes.mean_diameter);
+  next_bed_height_step_ = step_ + bed_height_every_;
+}
+
+void Simulation::hold_fixed_grains() {
+  for (const auto i : fixed_grains_) state_.velocity.col(i).setZero();
+}
+
+void Simulation::check_sanity() const {
+  // A blow-up must stop the run with the grain, the time and the likely cause
+  // (issue 4); checked every step because it costs one pass over the positions.
+  for (Eigen::Index i = 0; i < state_.position.cols(); ++i) {
+    const double z = state_.position(2, i);
+    if (!std::isfinite(z) || !state_.velocity.col(i).allFinite()) {
+      throw std::runtime_error(fmt::format(
+          "numerical blow-up: grain {} has a non-finite position or velocity at t = {:.6f} s "
+          "(step {}); likely cause: a time step too large for the contact stiffness "
+          "(time.steps_per_collision) or an unstable wind coupling (wind.coupling)",
+          i, time_, step_));
+    }
+    if (z > box_.height) {
+      throw std::runtime_error(fmt::format(
+          "grain {} left the box through the top at t = {:.6f} s (z = {:.4g} m > H = {:.4g} m, "
+          "v = ({:.3g}, {:.3g}, {:.3g}) m/s); likely cause: a numerical blow-up or a box too low "
+          "for this shear velocity (geometry.height_diameters)",
+          i, time_, z, box_.height, state_.velocity(0, i), state_.velocity(1, i),
+          state_.velocity(2, i)));
+    }
+  }
+  // Runaway overlap: centres closer than a quarter of the pair's contact distance means
+  // grains are passing through each other, which the linear spring cannot undo.
+  constexpr double kRunawayOverlapRatio = 0.75;
+  if (diagnostics_.max_overlap_ratio > kRunawayOverlapRatio) {
+    throw std::runtime_error(fmt::format(
+        "runaway overlap at t = {:.6f} s: two grains overlap by {:.0f} % of their contact "
+        "distance; likely cause: impacts too fast for the contact stiffness (contact.stiffness) "
+        "or a time step too large",
+        time_, 100.0 * diagnostics_.max_overlap_ratio));
+  }
+}
+
+StepDiagnostics Simulation::take_diagnostics() {
+  StepDiagnostics d = diagnostics_;
+  diagnostics_ = StepDiagnostics{};
+  return d;
+}
+
+ResumeState Simulation::resume_state() const {
+  return ResumeState{.time = time_, .step = step_, .bed_height = bed_height_,
+                     .next_bed_height_step = next_bed_height_step_,
+                     .wind_state = wind_.save_state()};
+}
+
+}  // namespace saltation::sim

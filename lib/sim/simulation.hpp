@@ -1,0 +1,105 @@
+#pragma once
+// The Simulation owns one run: the grains, the box, the neighbour list and the wind.
+// step() is the method section of the paper in code (see simulation.cpp).
+#include <cstdint>
+#include <vector>
+
+#include "contact/contact_law.hpp"
+#include "core/particle_state.hpp"
+#include "core/periodic_box.hpp"
+#include "neighbor/verlet_list.hpp"
+#include "sim/config.hpp"
+#include "wind/coupled_wind.hpp"
+
+namespace saltation::sim {
+
+enum class Forcing {
+  GravityOnly,  ///< bed preparation: no wind
+  Wind,         ///< a saltation run at the configured shear velocity
+};
+
+/// What the diagnostics accumulate between two samples (reset by take_diagnostics()).
+struct StepDiagnostics {
+  std::uint64_t steps = 0;
+  double max_overlap_ratio = 0.0;          ///< largest overlap / pair mean diameter [-]
+  std::uint64_t deep_overlaps = 0;         ///< contacts deeper than the smaller diameter [-]
+  std::uint64_t imaginary_root_cells = 0;  ///< wind cells where tau_p > rho_f u*^2 [-]
+  std::uint64_t wind_sweeps = 0;           ///< upward sweeps of the coupling solve [-]
+  std::uint64_t max_wind_sweeps = 0;       ///< most sweeps in one step [-]
+  std::uint64_t neighbor_rebuilds = 0;     ///< Verlet-list rebuilds [-]
+};
+
+/// The part of a run's state that is not in ParticleState but must be saved for a
+/// resumed run to be bit-identical to an uninterrupted one.
+struct ResumeState {
+  double time = 0.0;           ///< [s]
+  std::uint64_t step = 0;      ///< steps taken [-]
+  double bed_height = 0.0;     ///< h used by the dynamics [m]
+  std::uint64_t next_bed_height_step = 0;
+  std::vector<double> wind_state;  ///< the wind's warm start / relaxation memory
+};
+
+class Simulation {
+ public:
+  /// Takes ownership of the grains and computes h and the forces of the given state.
+  Simulation(const SimulationConfig& config, core::ParticleState state, Forcing forcing);
+
+  /// Continues a checkpointed run: `state.force` must be the checkpoint's stored forces,
+  /// which are used as they are (recomputing them would not be bit-identical, because the
+  /// wind's root finder starts from its warm start).
+  Simulation(const SimulationConfig& config, core::ParticleState state, Forcing forcing,
+             const ResumeState& resume);
+
+  /// One velocity Störmer–Verlet step of length time_step().
+  void step();
+
+  [[nodiscard]] const core::ParticleState& state() const { return state_; }
+  [[nodiscard]] const core::PeriodicBox& box() const { return box_; }
+  [[nodiscard]] const SimulationConfig& config() const { return config_; }
+  [[nodiscard]] const wind::CoupledWind& wind() const { return wind_; }
+  [[nodiscard]] double time() const { return time_; }
+  [[nodiscard]] std::uint64_t step_count() const { return step_; }
+  [[nodiscard]] double time_step() const { return dt_; }
+  [[nodiscard]] double bed_height() const { return bed_height_; }
+  [[nodiscard]] Forcing forcing() const { return forcing_; }
+  [[nodiscard]] const contact::ContactLaw& contact_law() const { return law_; }
+
+  /// Diagnostics accumulated since the last call; resets them.
+  StepDiagnostics take_diagnostics();
+
+  [[nodiscard]] ResumeState resume_state() const;
+
+ private:
+  struct NoInitialForces {};
+  Simulation(const SimulationConfig& config, core::ParticleState state, Forcing forcing,
+             NoInitialForces);
+  void compute_forces();
+  void update_bed_height();
+  void hold_fixed_grains();
+  void check_sanity() const;
+
+  SimulationConfig config_;
+  core::PeriodicBox box_;
+  core::ParticleState state_;
+  Forcing forcing_;
+  double dt_;
+  contact::ContactLaw law_;
+  neighbor::VerletList neighbors_;
+  wind::CoupledWind wind_;
+  std::vector<std::uint32_t> fixed_grains_;
+  double time_ = 0.0;
+  std::uint64_t step_ = 0;
+  double bed_height_ = 0.0;
+  std::uint64_t next_bed_height_step_ = 0;
+  std::uint64_t bed_height_every_ = 1;
+  StepDiagnostics diagnostics_;
+};
+
+/// The box of a configuration (lengths in metres from the geometry in mean diameters).
+[[nodiscard]] core::PeriodicBox make_box(const SimulationConfig& config);
+
+/// The DEM time step of a configuration: the shortest collision time (smallest grains
+/// the size distribution allows) divided by steps_per_collision (model.md §3) [s].
+[[nodiscard]] double time_step_of(const SimulationConfig& config);
+
+}  // namespace saltation::sim
