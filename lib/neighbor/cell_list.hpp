@@ -1,0 +1,51 @@
+#pragma once
+// Linked cells (binned by counting sort) over the box: periodic in x and y, open in z.
+// The grid covers 0 <= z <= box.height; grains outside (a fast grain above the top, a
+// grain pressed slightly into the wall) are clamped into the top or bottom layer, which
+// keeps every pair within one cell of each other (clamping never increases the index
+// distance), so no pair is lost; it only makes those layers more crowded.
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/periodic_box.hpp"
+#include "neighbor/pair_list.hpp"
+
+namespace saltation::neighbor {
+
+class CellList {
+ public:
+  /// Bins the grains into cells whose edges are at least `min_cell_size` [m] (so every
+  /// pair closer than that lies in the same or an adjacent cell). Throws std::invalid_argument for a non-positive cell size or a degenerate box.
+  void build(const Eigen::Matrix3Xd& position, const core::PeriodicBox& box, double min_cell_size);
+
+  /// Writes into `out` (cleared first) every pair i < j whose minimum-image distance is
+  /// below radius_i + radius_j + skin [m]. The cells must have been built with
+  /// min_cell_size >= 2 max(radius) + skin from the same positions, which must be wrapped
+  /// into the primary cell in x and y (the minimum image assumes separations within one
+  /// period). With a box narrower than twice the cut-off a pair is reported once, at its
+  /// minimum image, and contacts through other images are not seen. Pairs are ordered by
+  /// i, then by cell, then by j's order in its cell.
+  void find_pairs(const Eigen::Matrix3Xd& position, const Eigen::VectorXd& radius,
+                  const core::PeriodicBox& box, double skin, PairList& out) const;
+
+  [[nodiscard]] std::array<int, 3> cell_counts() const { return {nx_, ny_, nz_}; }
+  /// Number of grains in cell (ix, iy, iz).
+  [[nodiscard]] std::uint32_t occupancy(int ix, int iy, int iz) const;
+
+ private:
+  [[nodiscard]] int cell_index(int ix, int iy, int iz) const { return (iz * ny_ + iy) * nx_ + ix; }
+
+  int nx_ = 0, ny_ = 0, nz_ = 0;
+  double inv_wx_ = 0.0, inv_wy_ = 0.0, inv_wz_ = 0.0;  ///< cells per metre [1/m]
+  std::vector<std::uint32_t> cell_of_;                 ///< cell of grain i
+  std::vector<std::uint32_t> cell_start_;              ///< CSR offsets into sorted_, size cells+1
+  std::vector<std::uint32_t> sorted_;                  ///< grain indices ordered by cell
+  std::vector<std::uint32_t> cursor_;                  ///< scratch for the counting sort
+  // Unique neighbour cell offsets in x and y (in a box only one or two cells wide, -1 and
+  // +1 are the same cell, and visiting it twice would report a pair twice).
+  std::vector<int> dx_offsets_, dy_offsets_;
+};
+
+}  // namespace saltation::neighbor

@@ -1,0 +1,133 @@
+// Linked cells against brute force (style.md: Cabana's neighbour tests), on random and on
+// adversarial configurations.
+#include <gtest/gtest.h>
+
+#include "brute_force.hpp"
+#include "core/random.hpp"
+#include "neighbor/cell_list.hpp"
+
+namespace {
+using saltation::core::ParticleState;
+using saltation::core::PeriodicBox;
+using saltation::core::Rng;
+using saltation::core::uniform;
+using saltation::neighbor::CellList;
+using saltation::neighbor::PairList;
+namespace nt = saltation::neighbor::testing;
+
+constexpr double d = 200e-6;  // mean diameter [m]
+
+ParticleState random_grains(std::size_t n, const PeriodicBox& box, Rng& rng, double zmin,
+                            double zmax) {
+  ParticleState s;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d x(uniform(rng, 0.0, box.length_x), uniform(rng, 0.0, box.length_y),
+                            uniform(rng, zmin, zmax));
+    s.add_grain(x, uniform(rng, 0.7 * d, 1.3 * d), 2650.0);
+  }
+  return s;
+}
+
+// Runs the cell search and compares it with brute force; returns the number of pairs.
+std::size_t expect_matches_brute_force(const ParticleState& s, const PeriodicBox& box, double skin,
+                                       const std::string& what) {
+  CellList cells;
+  cells.build(s.position, box, 2.0 * s.radius.maxCoeff() + skin);
+  PairList list;
+  cells.find_pairs(s.position, s.radius, box, skin, list);
+  bool well_formed = false;
+  const nt::PairSet got = nt::as_set(list, well_formed);
+  const nt::PairSet want = nt::brute_force_pairs(s, box, skin);
+  EXPECT_TRUE(well_formed) << what << ": duplicate or unordered pairs";
+  EXPECT_EQ(got, want) << what << ": " << got.size() << " pairs found, " << want.size()
+                       << " expected";
+  return want.size();
+}
+
+TEST(CellList, RandomDenseGrainsMatchBruteForce) {
+  const std::uint64_t seed = 20150101;
+  Rng rng(seed);
+  const PeriodicBox box{.length_x = 50 * d, .length_y = 7.5 * d, .height = 400 * d};
+  const ParticleState s = random_grains(1400, box, rng, 0.0, 5 * d);
+  const std::size_t pairs = expect_matches_brute_force(s, box, 0.2 * d, "dense bed");
+  EXPECT_GT(pairs, 1000u) << "seed " << seed << ": the test should exercise many pairs";
+}
+
+TEST(CellList, RandomDiluteGrainsAndLargeSkinMatchBruteForce) {
+  Rng rng(99);
+  const PeriodicBox box{.length_x = 50 * d, .length_y = 7.5 * d, .height = 400 * d};
+  const ParticleState s = random_grains(600, box, rng, 0.0, 400 * d);
+  expect_matches_brute_force(s, box, 3.0 * d, "dilute, skin 3 d");
+}
+
+TEST(CellList, GrainsExactlyOnCellFacesAndBoxEdges) {
+  // Cell edge = box / n exactly; grains sit on every face, on the box edges x = 0 and
+  // x just below L, and one per corner, so binning ties and periodic images all matter.
+  // Diameters 0.999 d keep the cut-off off the lattice spacing (a distance tie would test
+  // rounding, not binning) while the grid stays 6 x 3 x 4 with faces on the lattice.
+  const double skin = 0.2 * d;
+  const double cut = 2.0 * 0.5 * d + skin;
+  const PeriodicBox box{.length_x = 6 * cut, .length_y = 3 * cut, .height = 4 * cut};
+  ParticleState s;
+  for (int ix = 0; ix <= 6; ++ix)
+    for (int iy = 0; iy <= 3; ++iy)
+      for (int iz = 0; iz <= 4; ++iz) {
+        Eigen::Vector3d x(ix * cut, iy * cut, iz * cut);
+        box.wrap(x);  // x = L lands on 0: a duplicate position, still a valid pair
+        s.add_grain(x, 0.999 * d, 2650.0);
+        s.add_grain(Eigen::Vector3d(std::nextafter(box.length_x, 0.0), x.y(), x.z()), 0.999 * d,
+                    2650.0);
+      }
+  CellList cells;
+  cells.build(s.position, box, 2.0 * s.radius.maxCoeff() + skin);
+  ASSERT_EQ(cells.cell_counts(), (std::array<int, 3>{6, 3, 4}));
+  expect_matches_brute_force(s, box, skin, "grains on cell faces");
+}
+
+TEST(CellList, BoxBarelyLargerThanOneCell) {
+  // One cell in x and y (box 1.05 cut-offs): -1, 0, +1 are the same cell, and the minimum
+  // image picks one of two images of each pair.
+  Rng rng(5);
+  const double skin = 0.2 * d;
+  const double cut = 1.3 * d + skin;
+  for (double factor : {1.05, 1.95, 2.05, 3.01}) {
+    const PeriodicBox box{.length_x = factor * cut, .length_y = factor * cut, .height = 10 * cut};
+    const ParticleState s = random_grains(60, box, rng, 0.0, 10 * cut);
+    CellList cells;
+    cells.build(s.position, box, cut);
+    EXPECT_EQ(cells.cell_counts()[0], static_cast<int>(factor));
+    expect_matches_brute_force(s, box, skin, "box of " + std::to_string(factor) + " cells");
+  }
+}
+
+TEST(CellList, PairsAcrossThePeriodicBoundaries) {
+  const PeriodicBox box{.length_x = 20 * d, .length_y = 5 * d, .height = 20 * d};
+  ParticleState s;
+  s.add_grain({0.1 * d, 2.5 * d, 5 * d}, d, 2650.0);                     // 0
+  s.add_grain({box.length_x - 0.2 * d, 2.5 * d, 5 * d}, d, 2650.0);      // 1: image in x
+  s.add_grain({10 * d, 0.05 * d, 5 * d}, d, 2650.0);                     // 2
+  s.add_grain({10 * d, box.length_y - 0.3 * d, 5.2 * d}, d, 2650.0);     // 3: image in y
+  s.add_grain({0.0, 0.0, 10 * d}, d, 2650.0);                            // 4
+  s.add_grain({box.length_x - 0.3 * d, box.length_y - 0.3 * d, 10 * d}, d, 2650.0);  // 5: corner
+  s.add_grain({10 * d, 2.5 * d, 0.05 * d}, d, 2650.0);                   // 6: near the wall,
+  s.add_grain({10 * d, 2.5 * d, 19.9 * d}, d, 2650.0);                   // 7: z is not periodic
+  const std::size_t n = expect_matches_brute_force(s, box, 0.2 * d, "periodic images");
+  EXPECT_EQ(n, 3u);
+}
+
+TEST(CellList, GrainsAboveTheTopAndBelowTheWallAreClampedNotLost) {
+  Rng rng(17);
+  const PeriodicBox box{.length_x = 30 * d, .length_y = 7.5 * d, .height = 20 * d};
+  ParticleState s = random_grains(300, box, rng, -0.6 * d, 40 * d);  // half of them above H
+  s.add_grain({1 * d, 1 * d, std::numeric_limits<double>::max()}, d, 2650.0);
+  expect_matches_brute_force(s, box, 0.5 * d, "grains outside 0 <= z <= H");
+}
+
+TEST(CellList, RejectsBadCellSize) {
+  CellList cells;
+  const PeriodicBox box{.length_x = 1, .length_y = 1, .height = 1};
+  EXPECT_THROW(cells.build(Eigen::Matrix3Xd(3, 0), box, 0.0), std::invalid_argument);
+  EXPECT_THROW(cells.build(Eigen::Matrix3Xd(3, 0), PeriodicBox{}, 0.1), std::invalid_argument);
+}
+
+}  // namespace
