@@ -78,7 +78,7 @@ void Recorder::sample(Simulation& sim) {
   series_.append("wind_sweeps_mean", static_cast<double>(diag.wind_sweeps) / steps, "1");
   series_.append("wind_sweeps_max", static_cast<double>(diag.max_wind_sweeps), "1");
   series_.append("neighbor_rebuilds", static_cast<double>(diag.neighbor_rebuilds), "1");
-  series_.append("fluid_bed_stress", sim.wind().fluid_bed_stress(), "Pa");
+  series_.append("fluid_bed_stress", sim.wind().last_report().fluid_bed_stress, "Pa");
   for (const double zd : config_.measurement.wind_probe_diameters) {
     series_.append(fmt::format("wind_at_{:g}d", zd), sim.wind().wind_speed(sim.bed_height() + zd * d),
                    "m/s");

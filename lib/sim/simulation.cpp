@@ -131,6 +131,16 @@ void Simulation::check_sanity() const {
           "(time.steps_per_collision) or an unstable wind coupling (wind.coupling)",
           i, time_, step_));
     }
+    // Grains in air are bounded by the wind speed (< 40 m/s here); far beyond that the
+    // integration has run away, usually a time step too large for the contacts.
+    constexpr double kRunawaySpeed = 100.0;  // [m/s]
+    if (state_.velocity.col(i).squaredNorm() > kRunawaySpeed * kRunawaySpeed) {
+      throw std::runtime_error(fmt::format(
+          "numerical blow-up: grain {} moves at {:.3g} m/s at t = {:.6f} s (step {}), far above any "
+          "wind speed; likely cause: a time step too large for the contact stiffness "
+          "(time.steps_per_collision) or an unstable wind coupling (wind.coupling)",
+          i, state_.velocity.col(i).norm(), time_, step_));
+    }
     if (z > box_.height) {
       throw std::runtime_error(fmt::format(
           "grain {} left the box through the top at t = {:.6f} s (z = {:.4g} m > H = {:.4g} m, "
@@ -139,16 +149,6 @@ void Simulation::check_sanity() const {
           i, time_, z, box_.height, state_.velocity(0, i), state_.velocity(1, i),
           state_.velocity(2, i)));
     }
-  }
-  // Runaway overlap: centres closer than a quarter of the pair's contact distance means
-  // grains are passing through each other, which the linear spring cannot undo.
-  constexpr double kRunawayOverlapRatio = 0.75;
-  if (diagnostics_.max_overlap_ratio > kRunawayOverlapRatio) {
-    throw std::runtime_error(fmt::format(
-        "runaway overlap at t = {:.6f} s: two grains overlap by {:.0f} % of their contact "
-        "distance; likely cause: impacts too fast for the contact stiffness (contact.stiffness) "
-        "or a time step too large",
-        time_, 100.0 * diagnostics_.max_overlap_ratio));
   }
 }
 

@@ -1,0 +1,87 @@
+#include "ensemble/job_runner.hpp"
+
+#include <fmt/core.h>
+
+#include <mutex>
+#include <thread>
+
+#include "sim/run.hpp"
+
+namespace saltation::ensemble {
+
+JobsResult run_jobs(const std::vector<Job>& jobs, const sim::PreparedBed& bed, const JobsOptions& options) {
+  JobsResult result;
+  std::vector<std::size_t> todo;
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    if (std::filesystem::exists(jobs[k].output)) ++result.skipped;
+    else todo.push_back(k);
+  }
+  std::mutex mutex;  // guards result, the progress state and the callback
+  std::vector<double> done_fraction(jobs.size(), 0.0), rate(jobs.size(), 0.0);
+  for (std::size_t k = 0; k < jobs.size(); ++k)
+    if (std::filesystem::exists(jobs[k].output)) done_fraction[k] = 1.0;
+  double planned = 0.0;
+  for (const auto& j : jobs) planned += j.config.time.end_time;
+
+  auto report = [&] {  // call with the mutex held
+    if (!options.progress) return;
+    JobsProgress p;
+    p.total = jobs.size();
+    p.finished = result.skipped + result.completed;
+    double done = 0.0;
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+      done += done_fraction[k] * jobs[k].config.time.end_time;
+      p.steps_per_second += rate[k];
+    }
+    p.fraction = planned > 0 ? done / planned : 1.0;
+    options.progress(p);
+  };
+
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (;;) {
+      if (options.stop_requested && options.stop_requested->load()) return;
+      const std::size_t t = next.fetch_add(1);
+      if (t >= todo.size()) return;
+      const std::size_t k = todo[t];
+      const Job& job = jobs[k];
+      sim::RunOptions run;
+      run.output = job.output;
+      run.resume = true;
+      run.stop_requested = options.stop_requested;
+      run.provenance = job.provenance;
+      run.progress = [&, k](const sim::RunProgress& p) {
+        const std::lock_guard lock(mutex);
+        done_fraction[k] = p.time / p.end_time;
+        rate[k] = p.steps_per_second;
+        report();
+      };
+      try {
+        const auto outcome = sim::run_sample(job.config, bed, run);
+        const std::lock_guard lock(mutex);
+        rate[k] = 0.0;
+        if (outcome == sim::RunOutcome::Completed) {
+          done_fraction[k] = 1.0;
+          ++result.completed;
+        } else {
+          result.interrupted = true;
+        }
+        report();
+      } catch (const std::exception& e) {
+        const std::lock_guard lock(mutex);
+        rate[k] = 0.0;
+        result.errors.push_back(fmt::format("{}: {}", job.output.string(), e.what()));
+      }
+    }
+  };
+  const int threads = std::max(1, std::min<int>(options.threads, static_cast<int>(todo.size())));
+  std::vector<std::thread> pool;
+  for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
+  for (auto& th : pool) th.join();
+  if (options.stop_requested && options.stop_requested->load() &&
+      result.skipped + result.completed < jobs.size())
+    result.interrupted = true;
+  return result;
+}
+
+}  // namespace saltation::ensemble

@@ -1,0 +1,48 @@
+#pragma once
+// Runs independent samples in parallel. Each sample is one single-threaded Simulation
+// writing its own file, and every reduction happens afterwards in a fixed order, so the
+// results are bit-identical whatever the number of threads.
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sim/bed_preparation.hpp"
+#include "sim/config.hpp"
+#include "sim/run_files.hpp"
+
+namespace saltation::ensemble {
+
+struct Job {
+  sim::SimulationConfig config;   ///< with run.sample set for this job
+  std::filesystem::path output;   ///< the sample's run file
+  sim::Provenance provenance;     ///< config_toml must describe `config`
+};
+
+struct JobsProgress {
+  std::size_t finished = 0;        ///< jobs done (including those found done on disk)
+  std::size_t total = 0;
+  double fraction = 0.0;           ///< simulated time done over simulated time planned [-]
+  double steps_per_second = 0.0;   ///< summed over the running jobs [1/s]
+};
+
+struct JobsOptions {
+  int threads = 1;                          ///< worker threads (>= 1)
+  const std::atomic<bool>* stop_requested = nullptr;
+  std::function<void(const JobsProgress&)> progress;  ///< called from worker threads, serialised
+};
+
+struct JobsResult {
+  std::size_t skipped = 0;     ///< already finished on disk (kept, not rerun)
+  std::size_t completed = 0;   ///< finished in this call
+  bool interrupted = false;    ///< a stop was requested; unfinished jobs have checkpoints
+  std::vector<std::string> errors;  ///< one message per failed job, naming its file
+};
+
+/// Runs every job whose output does not exist yet (resuming from its checkpoint if there
+/// is one); jobs with an existing output are finished runs and are skipped.
+[[nodiscard]] JobsResult run_jobs(const std::vector<Job>& jobs, const sim::PreparedBed& bed,
+                                  const JobsOptions& options);
+
+}  // namespace saltation::ensemble

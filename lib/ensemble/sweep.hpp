@@ -1,0 +1,45 @@
+#pragma once
+// A shear-velocity sweep: samples per u* from one saved bed, run in parallel and reduced
+// to one ensemble file per u* (model.md §7–8).
+//
+// Random streams (documented scheme): the bed uses stream 0 of run.seed; sample k at the
+// i-th shear velocity of the sweep has run.sample = i * kSamplesPerShearVelocityStride + k
+// and launches from stream 1 + run.sample (core::derive_seed), so every sample of every
+// u* has its own stream and adding samples or shear velocities never changes existing ones.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "ensemble/job_runner.hpp"
+
+namespace saltation::ensemble {
+
+inline constexpr std::uint64_t kSamplesPerShearVelocityStride = 1000;
+
+struct SweepPoint {
+  std::string label;               ///< folder/file name, e.g. "ustar_1.20"
+  sim::SimulationConfig config;    ///< shear velocity (and anything else) set
+  std::size_t shear_index = 0;     ///< i in the stream scheme
+};
+
+struct SweepPlan {
+  std::vector<SweepPoint> points;
+  std::size_t samples = 15;
+  std::filesystem::path folder;    ///< runs/<label>/sample_<k>.h5, ensemble/<label>.h5
+};
+
+/// The default label of a shear velocity: "ustar_1.20".
+[[nodiscard]] std::string shear_label(double shear_velocity);
+
+/// The jobs of a plan; `provenance_of` gives each job's provenance from its config.
+[[nodiscard]] std::vector<Job> sweep_jobs(
+    const SweepPlan& plan, const std::function<sim::Provenance(const sim::SimulationConfig&)>& provenance_of);
+
+[[nodiscard]] std::filesystem::path ensemble_file(const SweepPlan& plan, const SweepPoint& point);
+[[nodiscard]] std::vector<std::filesystem::path> sample_files(const SweepPlan& plan, const SweepPoint& point);
+
+/// Reduces every point whose samples are all finished; returns the ensemble files written.
+std::vector<std::filesystem::path> reduce_sweep(
+    const SweepPlan& plan, const std::function<sim::Provenance(const sim::SimulationConfig&)>& provenance_of);
+
+}  // namespace saltation::ensemble

@@ -1,0 +1,56 @@
+#include <gtest/gtest.h>
+
+#include "sim/config.hpp"
+
+using namespace saltation;
+
+TEST(Config, PaperDefaultsAreValid) { EXPECT_TRUE(sim::validate(sim::SimulationConfig{}).empty()); }
+
+TEST(Config, EveryProblemIsReportedAtOnceNamingTheField) {
+  sim::SimulationConfig c;
+  c.grains.sizes.mean_diameter = -1e-4;
+  c.contact.restitution = 1.5;
+  c.time.steps_per_collision = 5;
+  c.time.sample_interval = 0.01;
+  const auto errors = sim::validate(c);
+  auto mentions = [&](const std::string& key) {
+    for (const auto& e : errors)
+      if (e.find(key) != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_TRUE(mentions("grains.mean_diameter"));
+  EXPECT_TRUE(mentions("restitution"));
+  EXPECT_TRUE(mentions("time.steps_per_collision"));
+  EXPECT_TRUE(mentions("time.sample_interval"));
+  EXPECT_THROW(sim::require_valid(c), std::invalid_argument);
+}
+
+TEST(Config, TooManyGrainsIsRejected) {
+  sim::SimulationConfig c;
+  c.geometry.preset = sim::GeometryPreset::Custom;
+  c.geometry.bed_grains = 200000;
+  bool found = false;
+  for (const auto& e : sim::validate(c)) found |= e.find("do not fit") != std::string::npos;
+  EXPECT_TRUE(found);
+}
+
+TEST(Config, BoxSmallerThanTwoNeighbourCellsIsRejected) {
+  sim::SimulationConfig c;
+  c.geometry.preset = sim::GeometryPreset::Custom;
+  c.geometry.length_y_diameters = 2.0;  // < 2 cells of (1.3 + 0.2) d
+  c.geometry.bed_grains = 100;
+  bool found = false;
+  for (const auto& e : sim::validate(c)) found |= e.find("neighbour") != std::string::npos;
+  EXPECT_TRUE(found);
+}
+
+TEST(Config, GeometryPresetsGiveTheNamedBoxes) {
+  sim::GeometryParams g;
+  g.preset = sim::GeometryPreset::RadiusReading;
+  const auto r = sim::resolve_geometry(g);
+  EXPECT_EQ(r.length_x_diameters, 25.0);
+  EXPECT_EQ(r.length_y_diameters, 3.75);
+  EXPECT_EQ(r.bed_grains, 1400);
+  g.preset = sim::GeometryPreset::Thick;
+  EXPECT_EQ(sim::resolve_geometry(g).bed_grains, 5000);
+}

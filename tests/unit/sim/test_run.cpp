@@ -1,0 +1,131 @@
+// End-to-end checks of one run on a small box: deterministic bed preparation, the
+// launched grains, and a resumed run bit-identical to an uninterrupted one.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+
+#include "io/h5_file.hpp"
+#include "sim/bed_preparation.hpp"
+#include "sim/run.hpp"
+
+using namespace saltation;
+
+namespace {
+// A small box (8 d x 4 d footprint, about 1.5 layers) so that the tests stay fast under
+// the sanitizers; the physics is the default model's.
+sim::SimulationConfig small_config() {
+  sim::SimulationConfig c;
+  c.geometry.preset = sim::GeometryPreset::Custom;
+  c.geometry.length_x_diameters = 8.0;
+  c.geometry.length_y_diameters = 4.0;
+  c.geometry.height_diameters = 200.0;
+  c.geometry.bed_grains = 60;
+  c.launch.grains = 3;
+  c.bed_preparation.rain_height_diameters = 30.0;
+  c.bed_preparation.min_settle_time = 0.05;
+  c.bed_preparation.settle_kinetic_energy = 1e-3;
+  c.wind.shear_velocity = 0.8;
+  c.time.end_time = 0.02;
+  c.time.profile_interval = 0.01;
+  c.time.checkpoint_interval = 1.0;
+  c.run.seed = 5;
+  return c;
+}
+
+sim::Provenance provenance_for(const std::string& tag) {
+  sim::Provenance p;
+  p.config_toml = "test config " + tag;
+  return p;
+}
+
+std::filesystem::path temp_dir() {
+  auto d = std::filesystem::temp_directory_path() /
+           ("saltation_test_run_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+}  // namespace
+
+TEST(Run, BedPreparationIsDeterministicAndSettled) {
+  const auto c = small_config();
+  const auto a = sim::prepare_bed(c);
+  const auto b = sim::prepare_bed(c);
+  ASSERT_EQ(a.state.size(), 60u);
+  EXPECT_TRUE(a.state.position == b.state.position);  // bit for bit
+  EXPECT_TRUE(a.state.velocity == b.state.velocity);
+  EXPECT_LT(a.kinetic_energy_ratio, c.bed_preparation.settle_kinetic_energy);
+  // The settled bed is low: 60 grains over 32 d^2 are about 1.5 layers deep.
+  EXPECT_LT(a.state.position.row(2).maxCoeff(), 4.0 * c.grains.sizes.mean_diameter);
+  EXPECT_GT(a.bed_height, 0.0);
+}
+
+TEST(Run, ResumedRunIsBitIdenticalToUninterrupted) {
+  const auto c = small_config();
+  const auto bed = sim::prepare_bed(c);
+  const auto dir = temp_dir();
+
+  sim::RunOptions whole;
+  whole.output = dir / "whole.h5";
+  whole.provenance = provenance_for("a");
+  ASSERT_EQ(sim::run_sample(c, bed, whole), sim::RunOutcome::Completed);
+
+  // A stop requested before the start ends the run at its first sample, with a checkpoint.
+  std::atomic<bool> stop{true};
+  sim::RunOptions part;
+  part.output = dir / "resumed.h5";
+  part.provenance = provenance_for("a");
+  part.stop_requested = &stop;
+  ASSERT_EQ(sim::run_sample(c, bed, part), sim::RunOutcome::Interrupted);
+  EXPECT_FALSE(std::filesystem::exists(part.output));
+  EXPECT_TRUE(std::filesystem::exists(sim::checkpoint_path(part)));
+  stop = false;
+  part.resume = true;
+  ASSERT_EQ(sim::run_sample(c, bed, part), sim::RunOutcome::Completed);
+  EXPECT_FALSE(std::filesystem::exists(sim::checkpoint_path(part)));
+
+  const auto a = io::H5File::open_read(whole.output);
+  const auto b = io::H5File::open_read(part.output);
+  for (const auto& name : a.list("/timeseries"))
+    EXPECT_EQ(a.read_vector("/timeseries/" + name), b.read_vector("/timeseries/" + name)) << name;
+  EXPECT_EQ(a.read_matrix("/final_state/position"), b.read_matrix("/final_state/position"));
+  EXPECT_EQ(a.read_matrix("/final_state/velocity"), b.read_matrix("/final_state/velocity"));
+  EXPECT_GT(a.read_vector("/timeseries/time").size(), 3u);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Run, ResumeRefusesADifferentConfiguration) {
+  const auto c = small_config();
+  const auto bed = sim::prepare_bed(c);
+  const auto dir = temp_dir();
+  std::atomic<bool> stop{true};
+  sim::RunOptions part;
+  part.output = dir / "run.h5";
+  part.provenance = provenance_for("a");
+  part.stop_requested = &stop;
+  ASSERT_EQ(sim::run_sample(c, bed, part), sim::RunOutcome::Interrupted);
+  stop = false;
+  part.resume = true;
+  part.provenance = provenance_for("b");
+  EXPECT_THROW((void)sim::run_sample(c, bed, part), std::runtime_error);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Run, LaunchedGrainsStartAloftWithTheConfiguredVelocity) {
+  const auto c = small_config();
+  const auto bed = sim::prepare_bed(c);
+  const auto dir = temp_dir();
+  std::atomic<bool> stop{true};
+  sim::RunOptions part;
+  part.output = dir / "run.h5";
+  part.provenance = provenance_for("a");
+  part.stop_requested = &stop;
+  ASSERT_EQ(sim::run_sample(c, bed, part), sim::RunOutcome::Interrupted);
+  const auto f = io::H5File::open_read(sim::checkpoint_path(part));
+  // At t = 0 (first sample) the launched grains are aloft: M counts them.
+  const auto grains = f.read_vector("/timeseries/grains_above_bed");
+  EXPECT_GE(grains.front(), 3.0);
+  std::filesystem::remove_all(dir);
+}
