@@ -140,6 +140,13 @@ std::vector<std::string> FitOptions::validate() const {
   return problems;
 }
 
+Estimate parameter_estimate(const FitSummary& fit, std::size_t k) {
+  if (k >= fit.estimates.size()) return {nan, nan, nan, nan};
+  const bool has_errors = k < fit.standard_errors.size();
+  return {fit.estimates[k], has_errors ? fit.standard_errors[k] : nan,
+          has_errors ? fit.lower[k] : nan, has_errors ? fit.upper[k] : nan};
+}
+
 double student_t_quantile(double level, int dof) {
   if (dof < 1 || !(level > 0.0 && level < 1.0)) return nan;
   return gsl_cdf_tdist_Pinv(0.5 + 0.5 * level, static_cast<double>(dof));

@@ -103,6 +103,17 @@ struct FitSummary {
   [[nodiscard]] bool ok() const { return status == FitStatus::converged; }
 };
 
+/// One fitted number with its standard error and confidence interval.
+struct Estimate {
+  double value = 0.0;           ///< [quantity's unit]
+  double standard_error = 0.0;  ///< [quantity's unit]
+  double lower = 0.0;           ///< interval's lower end [quantity's unit]
+  double upper = 0.0;           ///< interval's upper end [quantity's unit]
+};
+
+/// Parameter k of a fit as an Estimate (NaN error and interval when there is no covariance).
+[[nodiscard]] Estimate parameter_estimate(const FitSummary& fit, std::size_t k);
+
 /// Fits y ≈ f(params, x) from `initial`. `sigma` holds per-point one-standard-deviation
 /// errors (weighted fit, minimising Σ((y − f)/σ)²) or is empty (unweighted).
 /// Never throws for numerical trouble; throws std::invalid_argument only for invalid

@@ -1,0 +1,134 @@
+#pragma once
+// The saturation length of the paper's Eq. (5) (model.md §9): with X(t) = ∫V dt, fit
+//   Q = Q_s (1 − exp(−(X − x_0)/L_s))
+// on the points with |1 − Q/Q_s| < 0.2, iterating the window with the fitted Q_s until the
+// set of points stops changing. Beside the fit's t-interval, bootstrap_saturation_length()
+// gives a percentile interval from resampling whole samples: successive points of one curve
+// are correlated, so the fit's interval is optimistic (model.md §9: 5–10× too narrow in an
+// independent implementation).
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "analysis/nonlinear_fit.hpp"
+#include "analysis/transport_series.hpp"
+
+namespace saltation::analysis {
+
+/// Which points make up the window |1 − Q/Q_s| < half width.
+enum class WindowSelection {
+  /// The measured Q of each point (the paper's reading, the default). Selecting on the noisy
+  /// dependent variable biases L_s upward: points near the lower edge enter only with upward
+  /// noise (measured: +2 % at 1 % white noise per point, +12 % at 3 %; see the tests).
+  measured_flux,
+  /// The fitted curve: X ≥ x_0 + L_s ln(1/half width), a window in the independent variable,
+  /// free of that selection bias.
+  fitted_curve,
+};
+
+struct SaturationFitOptions {
+  WindowSelection selection = WindowSelection::measured_flux;
+  double window_half_width = 0.2;  ///< [-] points with |1 − Q/Q_s| < this are fitted (§9)
+  int max_window_iterations = 50;  ///< [-] window updates before giving up
+  int min_window_points = 8;       ///< [-] fewer points in the window: no fit
+  /// [-] late fraction of the run whose mean Q is the first guess of Q_s.
+  double initial_tail_fraction = 1.0 / 3.0;
+  /// [-] the data must reach X − x_0 ≥ this × L_s (1 − Q/Q_s ≤ e⁻³ ≈ 5 % for 3), otherwise
+  /// the run is too short to call its end saturated.
+  double min_saturated_lengths = 3.0;
+  /// [-] model-free check before fitting: if the mean Q of the second half of the late part
+  /// (initial_tail_fraction) exceeds that of its first half by more than this fraction of
+  /// their mean, the flux is still rising at the end of the run: too_short.
+  double max_tail_rise = 0.05;
+  FitOptions fit;  ///< the nonlinear least-squares settings (confidence level included)
+
+  [[nodiscard]] std::vector<std::string> validate() const;
+};
+
+enum class SaturationStatus {
+  converged,             ///< window stable, fit converged, run long enough
+  invalid_input,         ///< sizes, non-finite values, non-increasing time, too few points
+  never_saturates,       ///< no transport (late Q ≤ 0) or no approach from below (L_s ≤ 0)
+  too_short,             ///< the data never reach the fitted saturation (see options)
+  window_too_small,      ///< fewer than min_window_points inside the window
+  window_not_converged,  ///< the window kept changing for max_window_iterations
+  fit_failed,            ///< the least-squares fit did not converge (see fit.message)
+};
+
+[[nodiscard]] const char* to_string(SaturationStatus status);
+
+struct SaturationFit {
+  SaturationStatus status = SaturationStatus::invalid_input;
+  std::string message;
+  // NaN unless status == converged: a failed fit gives no number.
+  Estimate saturated_flux;     ///< Q_s [kg/(m s)]
+  Estimate offset;             ///< x_0 [m]
+  Estimate saturation_length;  ///< L_s [m]
+  int window_iterations = 0;   ///< [-] window updates made
+  int window_points = 0;       ///< [-] points in the final window
+  /// [-] points with Q > (1 + half width) Q_s: an overshoot, which Eq. (5) (an approach from
+  /// below) cannot describe; with many of them the fitted L_s is meaningless (see the tests).
+  int points_above_window = 0;
+  double window_begin_time = 0.0;  ///< first time in the window [s]
+  double window_end_time = 0.0;    ///< last time in the window [s]
+  double window_begin_distance = 0.0;  ///< X at window_begin_time [m]
+  double window_end_distance = 0.0;    ///< X at window_end_time [m]
+  std::vector<std::size_t> window;     ///< indices of the fitted points (Figure 1's crosses)
+  std::vector<double> distance;        ///< X(t) for every input point [m]
+  FitSummary fit;                      ///< the last least-squares fit, for diagnostics
+
+  [[nodiscard]] bool ok() const { return status == SaturationStatus::converged; }
+};
+
+/// Fits Eq. (5) to an (ensemble-averaged) series. Never throws for bad data: see status.
+[[nodiscard]] SaturationFit fit_saturation(std::span<const double> time,
+                                           std::span<const double> velocity,
+                                           std::span<const double> flux,
+                                           const SaturationFitOptions& options = {});
+
+/// Convenience: V = Q/M of the series, then fit_saturation.
+[[nodiscard]] SaturationFit fit_saturation(const TransportSeries& averaged,
+                                           const SaturationFitOptions& options = {});
+
+struct BootstrapOptions {
+  int replicates = 1000;           ///< [-] resampled ensembles
+  double confidence_level = 0.95;  ///< [-] of the percentile interval
+  std::uint64_t seed = 1;          ///< resampling stream (core::Rng)
+  /// [-] below this fraction of replicates with a converged fit, no interval is given.
+  double min_success_fraction = 0.9;
+
+  [[nodiscard]] std::vector<std::string> validate() const;
+};
+
+enum class BootstrapStatus { ok, too_few_samples, too_many_failures, invalid_input };
+[[nodiscard]] const char* to_string(BootstrapStatus status);
+
+struct BootstrapInterval {
+  BootstrapStatus status = BootstrapStatus::invalid_input;
+  std::string message;
+  double lower = 0.0;   ///< percentile (1 − level)/2 of the replicates' L_s [m]
+  double upper = 0.0;   ///< percentile (1 + level)/2 [m]
+  double median = 0.0;  ///< [m]
+  double standard_deviation = 0.0;  ///< spread of the replicates' L_s [m]
+  double confidence_level = 0.95;   ///< [-]
+  int replicates = 0;               ///< [-] attempted
+  int successful = 0;               ///< [-] with a converged saturation fit
+  int samples = 0;                  ///< [-] per replicate (= input samples)
+  std::vector<double> lengths;      ///< every converged replicate's L_s, sorted [m]
+
+  [[nodiscard]] bool ok() const { return status == BootstrapStatus::ok; }
+};
+
+/// Resamples the samples with replacement (uniform indices from core::uniform01), averages
+/// M and Q, refits Eq. (5), and returns the percentile interval of L_s (Efron's percentile
+/// method; quantiles by linear interpolation between order statistics, Hyndman–Fan type 7).
+/// Deterministic for a given seed. Needs at least 2 samples on one time grid.
+[[nodiscard]] BootstrapInterval bootstrap_saturation_length(std::span<const TransportSeries> samples,
+                                                            const SaturationFitOptions& fit_options,
+                                                            const BootstrapOptions& options);
+
+/// Quantile q ∈ [0, 1] of sorted values by linear interpolation (Hyndman–Fan type 7).
+[[nodiscard]] double sorted_quantile(std::span<const double> sorted, double q);
+
+}  // namespace saltation::analysis

@@ -1,0 +1,183 @@
+// The Eq. (5) fit on synthetic curves with a known saturation length (model.md §9).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "analysis/saturation_fit.hpp"
+#include "core/random.hpp"
+#include "synthetic_saturation.hpp"
+
+using namespace saltation::analysis;
+using namespace saltation::analysis::testing;
+
+
+TEST(TravelledDistance, TrapezoidIsExactForPiecewiseLinearVelocity) {
+  const auto s = make_sample(3.0, eq5, 0.0, nullptr);
+  const auto x = travelled_distance(s.time, mean_velocity(s));
+  constexpr double rounding = 1e-12;  // [m] summation of 600 exact trapezoids
+  for (std::size_t i = 0; i < x.size(); ++i) ASSERT_NEAR(x[i], distance_at(s.time[i]), rounding);
+}
+
+TEST(SaturationFit, CleanCurveIsRecoveredExactly) {
+  const auto s = make_sample(3.0, eq5, 0.0, nullptr);
+  const SaturationFit f = fit_saturation(s);
+  ASSERT_TRUE(f.ok()) << to_string(f.status) << ": " << f.message;
+  constexpr double exact = 1e-9;  // relative: noise-free data, converged to 1e-12 step tolerance
+  EXPECT_NEAR(f.saturated_flux.value, true_qs, exact * true_qs);
+  EXPECT_NEAR(f.saturation_length.value, true_ls, exact * true_ls);
+  EXPECT_NEAR(f.offset.value, true_x0, exact);
+  // Window: |1 − Q/Q_s| < 0.2 means ξ > ln 5, so X ≥ x0 + L_s ln 5, up to the end of the run.
+  EXPECT_GE(f.window_begin_distance, true_x0 + true_ls * std::log(5.0));
+  EXPECT_LT(f.window_begin_distance - dt * 2.5, true_x0 + true_ls * std::log(5.0));
+  EXPECT_EQ(f.window.back(), s.time.size() - 1);
+  EXPECT_GE(f.window_iterations, 2);
+  std::printf("[saturation] clean: %d window iterations, %d points, t in [%.3f, %.3f] s\n",
+              f.window_iterations, f.window_points, f.window_begin_time, f.window_end_time);
+}
+
+TEST(SaturationFit, NoisyCurveHasTheTruthInsideItsInterval) {
+  const std::uint64_t seed = 4242;
+  core::Rng rng(seed);
+  const auto s = make_sample(3.0, eq5, 0.01, &rng);  // 1 % white noise on Q
+  const SaturationFit f = fit_saturation(s);
+  ASSERT_TRUE(f.ok()) << to_string(f.status) << ": " << f.message;
+  EXPECT_LE(f.saturation_length.lower, true_ls) << "seed " << seed;
+  EXPECT_GE(f.saturation_length.upper, true_ls) << "seed " << seed;
+  EXPECT_LE(f.saturated_flux.lower, true_qs) << "seed " << seed;
+  EXPECT_GE(f.saturated_flux.upper, true_qs) << "seed " << seed;
+  std::printf("[saturation] noisy: L_s = %.4f m [%.4f, %.4f], Q_s = %.5f\n", f.saturation_length.value,
+              f.saturation_length.lower, f.saturation_length.upper, f.saturated_flux.value);
+}
+
+TEST(SaturationFit, TooShortToSaturateGivesAStatusAndNoNumber) {
+  // The run ends at X − x0 ≈ 1.3 L_s, where Q/Q_s ≈ 0.73.
+  const auto s = make_sample(0.6, eq5, 0.0, nullptr);
+  const SaturationFit f = fit_saturation(s);
+  EXPECT_EQ(f.status, SaturationStatus::too_short) << f.message;
+  EXPECT_TRUE(std::isnan(f.saturation_length.value));
+  EXPECT_TRUE(std::isnan(f.saturated_flux.value));
+  std::printf("[saturation] too short: %s\n", f.message.c_str());
+  // A flux that only grows linearly never saturates within the run either.
+  TransportSeries ramp;
+  for (int i = 0; i < 400; ++i) {
+    ramp.time.push_back(i * dt);
+    ramp.flux.push_back(1e-3 + 0.01 * i * dt);
+    ramp.mass.push_back(ramp.flux.back() / 2.0);
+  }
+  const SaturationFit g = fit_saturation(ramp);
+  EXPECT_EQ(g.status, SaturationStatus::too_short) << to_string(g.status) << ": " << g.message;
+  EXPECT_TRUE(std::isnan(g.saturation_length.value));
+}
+
+TEST(SaturationFit, NoTransportNeverSaturates) {
+  TransportSeries none;
+  for (int i = 0; i < 100; ++i) {
+    none.time.push_back(i * dt);
+    none.flux.push_back(0.0);
+    none.mass.push_back(1e-3);
+  }
+  const SaturationFit f = fit_saturation(none);
+  EXPECT_EQ(f.status, SaturationStatus::never_saturates) << f.message;
+  EXPECT_TRUE(std::isnan(f.saturation_length.value));
+}
+
+TEST(SaturationFit, BadSeriesIsInvalidInput) {
+  auto s = make_sample(1.0, eq5, 0.0, nullptr);
+  s.time[5] = s.time[4];
+  EXPECT_EQ(fit_saturation(s).status, SaturationStatus::invalid_input);
+  SaturationFitOptions opt;
+  opt.window_half_width = 0.0;
+  opt.min_window_points = 2;
+  EXPECT_EQ(opt.validate().size(), 2u);
+  EXPECT_THROW((void)fit_saturation(s, opt), std::invalid_argument);
+}
+
+TEST(SaturationFit, OvershootIsCutOutOfTheWindow) {
+  // Q/Q_s = 1 − e^{−ξ} + 2 ξ e^{−ξ} peaks at 1.45 Q_s (ξ = 1.5) and relaxes to Q_s. Points
+  // above 1.2 Q_s fall outside the window; the fit then sees the relaxation from above,
+  // which Eq. (5) (an approach from below) cannot follow.
+  const Shape overshoot = [](double xi) { return 1.0 - std::exp(-xi) + 2.0 * xi * std::exp(-xi); };
+  const auto s = make_sample(3.0, overshoot, 0.0, nullptr);
+  const SaturationFit f = fit_saturation(s);
+  std::printf("[saturation] overshoot: status %s, Q_s = %.6g, L_s = %.4g m, x0 = %.4g m, window t in "
+              "[%.3f, %.3f] s, %d points; %s\n",
+              to_string(f.status), f.saturated_flux.value, f.saturation_length.value, f.offset.value,
+              f.window_begin_time, f.window_end_time, f.window_points, f.message.c_str());
+  // Documented behaviour (measured): the fit "converges" on the relaxation from above, with
+  // Q_s 11 % high and L_s 15× too short; the only warning is points_above_window.
+  ASSERT_TRUE(f.ok()) << to_string(f.status);
+  EXPECT_GT(f.points_above_window, 20);
+  EXPECT_GT(f.saturated_flux.value, 1.05 * true_qs);
+  EXPECT_LT(f.saturation_length.value, 0.2 * true_ls);
+}
+
+TEST(Bootstrap, PercentileIntervalOverSamplesCoversTheTruthAndIsWiderForCorrelatedNoise) {
+  // 15 samples (the paper's count) with 5 % AR(1) noise of correlation time 0.05 s: successive
+  // points are correlated, so the fit's interval is optimistic (model.md §9).
+  const std::uint64_t seed = 15;
+  core::Rng rng(seed);
+  std::vector<TransportSeries> samples;
+  for (int k = 0; k < 15; ++k) samples.push_back(make_sample(3.0, eq5, 0.05, &rng, 0.05));
+  const SaturationFit f = fit_saturation(average_samples(samples));
+  ASSERT_TRUE(f.ok()) << f.message;
+  BootstrapOptions bo;
+  bo.replicates = 200;
+  bo.seed = 7;
+  const BootstrapInterval b = bootstrap_saturation_length(samples, {}, bo);
+  ASSERT_TRUE(b.ok()) << b.message;
+  std::printf("[bootstrap] fit L_s = %.4f m, t-interval [%.4f, %.4f]; bootstrap [%.4f, %.4f] "
+              "(%d/%d converged)\n",
+              f.saturation_length.value, f.saturation_length.lower, f.saturation_length.upper,
+              b.lower, b.upper, b.successful, b.replicates);
+  // Over seeds the realisations scatter by ~12 % while the fit's interval is ±5 % (coverage of
+  // both over 30 seeds: test_analysis_slow). Here: the bootstrap sees the larger spread.
+  EXPECT_GT(b.upper - b.lower, 2.0 * (f.saturation_length.upper - f.saturation_length.lower));
+  EXPECT_LE(b.lower, b.median);
+  EXPECT_LE(b.median, b.upper);
+  EXPECT_GT(b.standard_deviation, 2.0 * f.saturation_length.standard_error);
+  // Same seed, same interval, bit for bit.
+  const BootstrapInterval again = bootstrap_saturation_length(samples, {}, bo);
+  EXPECT_EQ(again.lower, b.lower);
+  EXPECT_EQ(again.upper, b.upper);
+}
+
+TEST(Bootstrap, OneSampleIsTooFew) {
+  std::vector<TransportSeries> one{make_sample(3.0, eq5, 0.0, nullptr)};
+  EXPECT_EQ(bootstrap_saturation_length(one, {}, {}).status, BootstrapStatus::too_few_samples);
+}
+
+TEST(Bootstrap, SortedQuantileInterpolates) {
+  const std::vector<double> v{1, 2, 3, 4, 5};
+  EXPECT_DOUBLE_EQ(sorted_quantile(v, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(sorted_quantile(v, 0.5), 3.0);
+  EXPECT_DOUBLE_EQ(sorted_quantile(v, 0.125), 1.5);
+  EXPECT_DOUBLE_EQ(sorted_quantile(v, 1.0), 5.0);
+}
+
+TEST(SaturationFit, WindowOnMeasuredFluxBiasesLsUpwardAndTheCurveWindowDoesNot) {
+  // 3 % white noise per point, 40 seeds: selecting the window on the noisy Q (the paper's
+  // way) lengthens L_s (measured over 100 seeds: +12 %); selecting it on the fitted curve
+  // does not (+0.5 %). The mean over 40 seeds has a standard error of about 2 %.
+  for (auto selection : {WindowSelection::measured_flux, WindowSelection::fitted_curve}) {
+    SaturationFitOptions opt;
+    opt.selection = selection;
+    double sum = 0;
+    int ok = 0;
+    for (std::uint64_t seed = 1000; seed < 1040; ++seed) {
+      core::Rng rng(seed);
+      const SaturationFit f = fit_saturation(make_sample(3.0, eq5, 0.03, &rng), opt);
+      if (!f.ok()) continue;
+      ++ok;
+      sum += f.saturation_length.value;
+    }
+    ASSERT_GE(ok, 25) << "seeds 1000..1039";
+    const double mean = sum / ok;
+    std::printf("[saturation] selection %d: mean L_s = %.4f m over %d converged fits\n",
+                static_cast<int>(selection), mean, ok);
+    if (selection == WindowSelection::measured_flux)
+      EXPECT_GT(mean, 1.05 * true_ls);
+    else
+      EXPECT_NEAR(mean, true_ls, 0.04 * true_ls);  // two standard errors of the mean
+  }
+}
