@@ -1,0 +1,120 @@
+#!/usr/bin/python3
+"""Figures 1 and 2 of Pähtz et al. (GRL 2015) from a `saltation reproduce` results folder.
+
+Reads <folder>/fits.json (written by `saltation reproduce`) and the ensemble files it
+names, and writes fig1.png/pdf and fig2.png/pdf into the folder (model.md §10). Run with
+Debian's /usr/bin/python3 (matplotlib and h5py from Debian's packages).
+
+    /usr/bin/python3 scripts/plot_figures.py results/paper-reproduction
+"""
+import json
+import pathlib
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+G = 9.81
+
+
+def cumulative_trapezoid(y, x):
+    out = np.zeros_like(y)
+    out[1:] = np.cumsum(0.5 * (y[1:] + y[:-1]) * np.diff(x))
+    return out
+
+
+def figure1(folder, fits, point):
+    sel = fits["selection"]
+    with h5py.File(folder / point["ensemble_file"], "r") as f:
+        t = f["/timeseries/time"][()]
+        m = f[f"/timeseries/M_{sel}"][()]
+        q = f[f"/timeseries/Q_{sel}"][()]
+        v = f[f"/timeseries/V_{sel}"][()]
+    ms, vs, qs = point["M_s"]["value"], point["V_s"]["value"], point["Q_s"]["value"]
+    fig, ax = plt.subplots(figsize=(6.0, 4.2))
+    ax.plot(t, m / ms, "k--", label=r"$M/M_s$")
+    ax.plot(t, v / vs, "k-.", label=r"$V/V_s$")
+    ax.plot(t, q / qs, "k-", label=r"$Q/Q_s$")
+    fit = point["saturation_fit"]
+    if fit.get("status") == "converged":
+        x = cumulative_trapezoid(v, t)
+        window = (t >= fit["window_t_start"]) & (t <= fit["window_t_end"])
+        qs_fit, x0, ls = fit["Q_s"]["value"], fit["x0"]["value"], fit["L_s"]["value"]
+        model = qs_fit * (1.0 - np.exp(-(x[window] - x0) / ls)) / qs
+        step = max(1, window.sum() // 25)
+        ax.plot(t[window][::step], model[::step], "rx", ms=5,
+                label=rf"Eq. (5) fit, $L_s$ = {1e3 * ls:.1f} mm")
+    ax.axhline(1.0, color="0.7", lw=0.8)
+    ax.set_xlabel("time t [s]")
+    ax.set_ylabel("normalised value [-]")
+    ax.set_title(rf"$u_*$ = {point['shear_velocity']:.2f} m/s, {fits['samples']} samples, "
+                 f"'above the bed' = {sel}", fontsize=9)
+    ax.set_ylim(0, 1.6)
+    ax.legend(loc="lower right")
+    fig.tight_layout()
+    for ext in ("png", "pdf"):
+        fig.savefig(folder / f"fig1.{ext}", dpi=150)
+    plt.close(fig)
+
+
+def figure2(folder, fits):
+    sweep = fits["sweep"]
+    ut = sweep["u_t"]["value"] if sweep.get("u_t") else float("nan")
+    pts = [p for p in fits["points"] if p["saturation_fit"].get("status") == "converged"]
+    u = np.array([p["shear_velocity"] for p in pts])
+    ls = np.array([p["saturation_fit"]["L_s"]["value"] for p in pts])
+    lo = np.array([p["saturation_fit"]["L_s"]["ci_low"] for p in pts])
+    hi = np.array([p["saturation_fit"]["L_s"]["ci_high"] for p in pts])
+    boot = [p["saturation_fit"].get("bootstrap") for p in pts]
+    fig, ax = plt.subplots(figsize=(6.0, 4.5))
+    ax.errorbar(u / ut, 1e3 * ls, yerr=1e3 * np.vstack([ls - lo, hi - ls]), fmt="ko", capsize=3,
+                label="DEM, 95 % fit interval")
+    if all(b and b.get("status") == "ok" for b in boot) and boot:
+        blo = np.array([b["low"] for b in boot])
+        bhi = np.array([b["high"] for b in boot])
+        ax.errorbar(u / ut * 1.01, 1e3 * ls, yerr=1e3 * np.vstack([ls - blo, bhi - ls]), fmt="none",
+                    ecolor="0.6", capsize=2, label="95 % bootstrap over samples")
+    uu = np.linspace(4 * ut, max(u.max(), 4 * ut) * 1.02, 100) if np.isfinite(ut) else u
+    if sweep.get("a") and sweep.get("b"):
+        a, b = sweep["a"]["value"], sweep["b"]["value"]
+        ax.plot(uu / ut, 1e3 * (a * uu ** 2 / G - b), "k--",
+                label=rf"$L_s = a u_*^2/g - b$, a = {a:.2f}, b = {1e3 * b:.1f} mm")
+    if sweep.get("c"):
+        c = sweep["c"]["value"]
+        ax.plot(uu / ut, 1e3 * c * uu ** 2 / G, "k:", label=rf"$L_s = c u_*^2/g$, c = {c:.2f}")
+    ax.set_xlabel(r"$u_*/u_t$ [-]" + (f"  ($u_t$ = {ut:.3f} m/s)" if np.isfinite(ut) else ""))
+    ax.set_ylabel(r"saturation length $L_s$ [mm]")
+    ax.legend(loc="upper left", fontsize=8)
+    inset = fig.add_axes([0.62, 0.2, 0.32, 0.3])
+    vs = np.array([p["V_s"]["value"] for p in pts])
+    inset.errorbar(vs ** 2 / G * 1e3, 1e3 * ls, yerr=1e3 * np.vstack([ls - lo, hi - ls]), fmt="ko", ms=3)
+    if sweep.get("alpha"):
+        al = sweep["alpha"]["value"]
+        xx = np.linspace(0, (vs ** 2 / G).max() * 1.05, 50)
+        inset.plot(xx * 1e3, 1e3 * al * xx, "k-", lw=0.8, label=rf"$\alpha$ = {al:.2f}")
+        inset.legend(fontsize=7, loc="upper left")
+    inset.set_xlabel(r"$V_s^2/g$ [mm]", fontsize=7)
+    inset.set_ylabel(r"$L_s$ [mm]", fontsize=7)
+    inset.tick_params(labelsize=7)
+    for ext in ("png", "pdf"):
+        fig.savefig(folder / f"fig2.{ext}", dpi=150)
+    plt.close(fig)
+
+
+def main():
+    folder = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else "results/paper-reproduction")
+    fits = json.loads((folder / "fits.json").read_text())
+    fig1 = [p for p in fits["points"] if abs(p["shear_velocity"] - fits.get("figure1_shear_velocity", 1.2)) < 1e-9]
+    if not fig1:  # the quick preset may not have u* = 1.2: use the strongest wind it ran
+        fig1 = [max(fits["points"], key=lambda p: p["shear_velocity"])]
+    figure1(folder, fits, fig1[0])
+    figure2(folder, fits)
+    print(f"wrote {folder}/fig1.png, fig1.pdf, fig2.png, fig2.pdf")
+
+
+if __name__ == "__main__":
+    main()
