@@ -1,0 +1,327 @@
+#include "wind/coupled_wind.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace saltation::wind {
+
+namespace {
+std::string join_problems(const std::vector<std::string>& problems) {
+  std::string all = "invalid wind parameters:";
+  for (const auto& p : problems) all += "\n  " + p;
+  return all;
+}
+}  // namespace
+
+CoupledWind::CoupledWind(const WindParams& params, const core::PeriodicBox& box) : params_(params) {
+  auto problems = params.validate();
+  if (!(box.footprint() > 0.0))
+    problems.push_back(fmt::format("box footprint = {} m^2: must be > 0", box.footprint()));
+  if (!problems.empty()) throw std::invalid_argument(join_problems(problems));
+  inv_area_ = 1.0 / box.footprint();
+  stress_scale_ = params.drag.fluid_density * params.shear_velocity * params.shear_velocity;
+  prefactor_ = params.shear_velocity / params.von_karman;
+  profile_.reset(params_, 0.0);
+  profile_.close(0.0);
+}
+
+void CoupledWind::reset() {
+  warm_start_ = 0.0;
+  have_update_ = false;
+  field_.clear();
+  last_mismatch_ = 0.0;
+  growing_alternations_ = 0;
+  step_ = 0;
+}
+
+void CoupledWind::gather(const core::ParticleState& state, const Eigen::Matrix3Xd& v,
+                         double bed_height) {
+  bed_height_ = bed_height;
+  const double z0 = params_.roughness_length, dz = params_.grid_spacing;
+  const double bottom = bed_height + z0;
+  order_.clear();
+  below_.clear();
+  const auto n = static_cast<Eigen::Index>(state.size());
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double z = state.position(2, i);
+    if (z > bottom)
+      order_.emplace_back(z, i);
+    else if (params_.drag_application == DragApplication::AllGrains)
+      below_.push_back(i);
+  }
+  // Height, then index: a strict total order, so the result does not depend on the sort.
+  std::sort(order_.begin(), order_.end());
+  const std::size_t m = order_.size();
+  grain_.resize(m);
+  log_height_.resize(m);
+  vx_.resize(m);
+  vperp2_.resize(m);
+  x_drag_.resize(m);
+  factors_.resize(m);
+  cell_.resize(m);
+  speed_.resize(m);
+  best_speed_.resize(m);
+  group_end_.clear();
+  group_cell_.clear();
+  group_log_top_.clear();
+  for (std::size_t g = 0; g < m; ++g) {
+    const Eigen::Index i = order_[g].second;
+    const double above = order_[g].first - bed_height;
+    grain_[g] = i;
+    log_height_[g] = std::log(above / z0);
+    vx_[g] = v(0, i);
+    vperp2_[g] = v(1, i) * v(1, i) + v(2, i) * v(2, i);
+    factors_[g] = drag_factors(2.0 * state.radius[i], params_.drag);
+    cell_[g] = static_cast<std::size_t>(std::floor((above - z0) / dz));
+    if (group_cell_.empty() || group_cell_.back() != cell_[g]) {
+      if (!group_cell_.empty()) group_end_.push_back(g);
+      group_cell_.push_back(cell_[g]);
+      group_log_top_.push_back(std::log((z0 + static_cast<double>(cell_[g] + 1) * dz) / z0));
+    }
+  }
+  if (m > 0) group_end_.push_back(m);
+}
+
+double CoupledWind::sweep(double bed_particle_stress, std::vector<double>& speed) const {
+  const double inv_scale = 1.0 / stress_scale_;
+  double tau = bed_particle_stress, u_start = 0.0, log_start = 0.0;
+  std::size_t g = 0;
+  for (std::size_t j = 0; j < group_end_.size(); ++j) {
+    const double cs = prefactor_ * stress_factor(tau * inv_scale, params_.imaginary_root);
+    for (; g < group_end_[j]; ++g) {
+      const double u = std::max(0.0, u_start + cs * (log_height_[g] - log_start));
+      speed[g] = u;
+      const double rx = u - vx_[g];
+      tau -= drag_rate(factors_[g], rx * rx + vperp2_[g]) * rx * inv_area_;
+    }
+    u_start = std::max(0.0, u_start + cs * (group_log_top_[j] - log_start));
+    log_start = group_log_top_[j];
+  }
+  return tau;
+}
+
+double CoupledWind::residual(const core::ParticleState& state, const Eigen::Matrix3Xd& v,
+                             double bed_height, double bed_particle_stress) {
+  gather(state, v, bed_height);
+  return sweep(bed_particle_stress, speed_);
+}
+
+void CoupledWind::solve_root(WindStepReport& report) {
+  const double ftol = params_.tolerance * stress_scale_;
+  double best_abs = std::numeric_limits<double>::infinity();
+  auto evaluate = [&](double tau) {
+    const double r = sweep(tau, speed_);
+    ++report.sweeps;
+    if (!std::isfinite(r))
+      throw std::runtime_error(fmt::format(
+          "wind: non-finite residual {} at tau_b = {} Pa in step {} (a grain velocity or "
+          "position is not finite)", r, tau, step_));
+    if (std::abs(r) < best_abs) {
+      best_abs = std::abs(r);
+      report.residual = r;
+      speed_.swap(best_speed_);
+    }
+    return r;
+  };
+  // Bracket: R(t0) > 0 puts the root in [t0 - R(t0), t0] because D(root) >= D(t0); the
+  // mirror argument covers R(t0) < 0. Round-off can leave the far end on the same side, in
+  // which case the fixed-point step is repeated.
+  double a = warm_start_, fa = evaluate(a);
+  if (std::abs(fa) < ftol) return;
+  double b = a - fa, fb = evaluate(b);
+  while (std::abs(fb) >= ftol && (fa > 0.0) == (fb > 0.0) && report.sweeps < params_.max_sweeps) {
+    a = b;
+    fa = fb;
+    b = a - fa;
+    fb = evaluate(b);
+  }
+  // Brent's method (Brent 1973, as in Numerical Recipes' zbrent), stopping on |R| < ftol.
+  double c = a, fc = fa, d = b - a, e = d;
+  const double eps = std::numeric_limits<double>::epsilon();
+  const double xfloor = eps * stress_scale_;
+  while (std::abs(fb) >= ftol && report.sweeps < params_.max_sweeps) {
+    if ((fb > 0.0) == (fc > 0.0)) {
+      c = a;
+      fc = fa;
+      d = e = b - a;
+    }
+    if (std::abs(fc) < std::abs(fb)) {
+      a = b; b = c; c = a;
+      fa = fb; fb = fc; fc = fa;
+    }
+    const double tol1 = 2.0 * eps * std::abs(b) + xfloor;
+    const double xm = 0.5 * (c - b);
+    if (std::abs(xm) <= tol1) break;  // bracket at round-off: R jumps too steeply here
+    if (std::abs(e) >= tol1 && std::abs(fa) > std::abs(fb)) {
+      const double s = fb / fa;
+      double p, q;
+      if (a == c) {
+        p = 2.0 * xm * s;
+        q = 1.0 - s;
+      } else {
+        const double qq = fa / fc, r = fb / fc;
+        p = s * (2.0 * xm * qq * (qq - r) - (b - a) * (r - 1.0));
+        q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
+      }
+      if (p > 0.0) q = -q;
+      p = std::abs(p);
+      if (2.0 * p < std::min(3.0 * xm * q - std::abs(tol1 * q), std::abs(e * q))) {
+        e = d;
+        d = p / q;
+      } else {
+        d = xm;
+        e = d;
+      }
+    } else {
+      d = xm;
+      e = d;
+    }
+    a = b;
+    fa = fb;
+    b += std::abs(d) > tol1 ? d : std::copysign(tol1, xm);
+    fb = evaluate(b);
+  }
+  report.converged = best_abs < ftol;
+}
+
+void CoupledWind::drag_from_profile() {
+  // Drag from the stored profile at each grain's height (no feedback this step).
+  for (std::size_t g = 0; g < grain_.size(); ++g) best_speed_[g] = profile_.wind_speed(order_[g].first);
+}
+
+void CoupledWind::add_forces(const core::ParticleState& state, const Eigen::Matrix3Xd& v,
+                             Eigen::Matrix3Xd& force, WindStepReport& report) {
+  double total = 0.0;
+  for (std::size_t g = 0; g < grain_.size(); ++g) {
+    const Eigen::Index i = grain_[g];
+    const double rx = best_speed_[g] - vx_[g];
+    const double rate = drag_rate(factors_[g], rx * rx + vperp2_[g]);
+    x_drag_[g] = rate * rx;
+    force(0, i) += x_drag_[g];
+    force(1, i) -= rate * v(1, i);
+    force(2, i) -= rate * v(2, i);
+    total += x_drag_[g];
+  }
+  for (const Eigen::Index i : below_) {  // AllGrains: still air below h + z_0
+    const Eigen::Vector3d f = drag_force(2.0 * state.radius[i], -v.col(i), params_.drag);
+    force.col(i) += f;
+    total += f.x();
+  }
+  if (!std::isfinite(total))
+    throw std::runtime_error(fmt::format("wind: non-finite drag in step {}", step_));
+  report.total_x_drag = total;
+}
+
+void CoupledWind::rebuild_profile_from_drag(WindStepReport& report) {
+  // tau_p of each segment = x-drag of the grains in and above its occupied cell / (L W),
+  // summed from the top so that the stress above the highest grain is exactly zero and the
+  // bed value is the very number the momentum balance uses.
+  const std::size_t groups = group_end_.size();
+  group_tau_scratch_.resize(groups);
+  double tau = 0.0;
+  for (std::size_t j = groups; j-- > 0;) {
+    const std::size_t begin = j == 0 ? 0 : group_end_[j - 1];
+    double cell_drag = 0.0;
+    for (std::size_t g = begin; g < group_end_[j]; ++g) cell_drag += x_drag_[g];
+    tau += cell_drag * inv_area_;
+    group_tau_scratch_[j] = tau;
+  }
+  profile_.reset(params_, bed_height_);
+  for (std::size_t j = 0; j < groups; ++j) profile_.append(group_cell_[j] + 1, group_tau_scratch_[j]);
+  profile_.close(0.0);
+  report.bed_particle_stress = groups > 0 ? group_tau_scratch_[0] : 0.0;
+}
+
+void CoupledWind::rebuild_profile_from_field() {
+  profile_.reset(params_, bed_height_);
+  for (std::size_t k = 0; k < field_.size(); ++k) profile_.append(k + 1, field_[k]);
+  profile_.close(0.0);
+}
+
+void CoupledWind::relax(WindStepReport& report, double time) {
+  // Drag from the profile of the relaxed field (model.md §5: "drag from the last profile"),
+  // then the field moves a fraction w towards the stress of that drag.
+  rebuild_profile_from_field();
+  drag_from_profile();
+  for (std::size_t g = 0; g < grain_.size(); ++g) {
+    const double rx = best_speed_[g] - vx_[g];
+    x_drag_[g] = drag_rate(factors_[g], rx * rx + vperp2_[g]) * rx;
+  }
+  const std::size_t cells = std::max(field_.size(), group_cell_.empty() ? 0 : group_cell_.back() + 1);
+  field_.resize(cells, 0.0);
+  fresh_field_.assign(cells, 0.0);
+  for (std::size_t g = 0; g < grain_.size(); ++g) fresh_field_[cell_[g]] += x_drag_[g] * inv_area_;
+  for (std::size_t k = cells; k-- > 1;) fresh_field_[k - 1] += fresh_field_[k];  // tau_p = sum above
+  const double w = params_.coupling == Coupling::Explicit ? 1.0 : params_.relaxation_weight;
+  const double mismatch = cells > 0 ? fresh_field_[0] - field_[0] : 0.0;
+  for (std::size_t k = 0; k < cells; ++k) field_[k] += w * (fresh_field_[k] - field_[k]);
+  rebuild_profile_from_field();
+  report.sweeps = 1;
+  report.residual = mismatch;
+  report.bed_particle_stress = cells > 0 ? field_[0] : 0.0;
+
+  // The instability of model.md §5: the mismatch flips sign every step without decaying.
+  const bool alternating = mismatch * last_mismatch_ < 0.0 &&
+                           std::abs(mismatch) >= std::abs(last_mismatch_) &&
+                           std::abs(mismatch) > params_.instability_threshold * stress_scale_;
+  growing_alternations_ = alternating ? growing_alternations_ + 1 : 0;
+  last_mismatch_ = mismatch;
+  if (growing_alternations_ >= params_.instability_steps)
+    throw std::runtime_error(fmt::format(
+        "wind coupling '{}' is unstable: at step {} (t = {} s) the bed particle stress "
+        "mismatch flipped sign without decaying for {} consecutive steps and is now {:.3g} "
+        "rho_f u*^2; use coupling root-find (the default) or time-relaxation with a smaller "
+        "relaxation_weight (now {})",
+        to_string(params_.coupling), step_, time, growing_alternations_,
+        mismatch / stress_scale_, w));
+}
+
+WindStepReport CoupledWind::apply(const core::ParticleState& state,
+                                  const Eigen::Matrix3Xd& half_step_velocity, double bed_height,
+                                  double time, Eigen::Matrix3Xd& force) {
+  if (half_step_velocity.cols() != static_cast<Eigen::Index>(state.size()) ||
+      force.cols() != static_cast<Eigen::Index>(state.size()))
+    throw std::invalid_argument(fmt::format(
+        "CoupledWind::apply: {} grains but {} velocities and {} forces", state.size(),
+        half_step_velocity.cols(), force.cols()));
+  if (!std::isfinite(bed_height))
+    throw std::invalid_argument(fmt::format("CoupledWind::apply: bed_height = {} m", bed_height));
+  WindStepReport report;
+  gather(state, half_step_velocity, bed_height);
+  report.grains_aloft = grain_.size();
+  const bool due = !have_update_ || params_.update_interval <= 0.0 ||
+                   time - last_update_time_ >= params_.update_interval * (1.0 - 1e-9);
+  if (!due) {
+    drag_from_profile();
+    add_forces(state, half_step_velocity, force, report);
+    report.bed_particle_stress = report_.bed_particle_stress;
+  } else if (params_.coupling == Coupling::RootFind) {
+    if (grain_.empty()) {
+      report.sweeps = 0;
+    } else {
+      solve_root(report);
+    }
+    add_forces(state, half_step_velocity, force, report);
+    rebuild_profile_from_drag(report);
+    warm_start_ = report.bed_particle_stress;
+  } else {
+    relax(report, time);
+    add_forces(state, half_step_velocity, force, report);
+  }
+  if (due) {
+    have_update_ = true;
+    last_update_time_ = time;
+  }
+  report.profile_updated = due;
+  report.imaginary_root_cells = profile_.imaginary_root_cells();
+  report.fluid_bed_stress = stress_scale_ - report.bed_particle_stress;
+  report_ = report;
+  ++step_;
+  return report;
+}
+
+}  // namespace saltation::wind

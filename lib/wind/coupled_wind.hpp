@@ -1,0 +1,111 @@
+#pragma once
+// The wind coupled to the grains (model.md §5): owns the current Eq. (1) profile and the
+// per-step workspace, solves the drag <-> wind consistency and adds the drag to the forces.
+//
+// RootFind (default): with the grains frozen, the bed particle stress tau_b = tau_p(h + z_0)
+// is the one unknown. A sweep from the bed upward (each occupied cell's S from the current
+// tau_p, the wind across it, its grains' x-drag at that wind, tau_p reduced by that drag over
+// L W) leaves R(tau_b) = tau_p above the highest grain. R = tau_b - D(tau_b)/A with the drag
+// D non-increasing in tau_b, so R rises strictly (slope >= 1) and one sweep at the warm start
+// tau_0 brackets the root between tau_0 and tau_0 - R(tau_0) exactly; Brent's method then
+// finds it. Grains aloft are sorted by height once per step and the log-heights of cell
+// faces and grains are computed once, so a sweep costs one sqrt per occupied cell and one
+// cbrt + sqrt per grain aloft.
+#include <Eigen/Core>
+#include <cstddef>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "core/particle_state.hpp"
+#include "core/periodic_box.hpp"
+#include "wind/drag.hpp"
+#include "wind/wind_params.hpp"
+#include "wind/wind_profile.hpp"
+
+namespace saltation::wind {
+
+struct WindStepReport {
+  int sweeps = 0;          ///< upward sweeps of the grains this step [-]
+  bool converged = true;   ///< RootFind: |R| < tolerance rho_f u*^2 within max_sweeps
+  bool profile_updated = false;  ///< false while update_interval holds the profile fixed
+  std::size_t grains_aloft = 0;          ///< grains with centre above h + z_0 [-]
+  std::size_t imaginary_root_cells = 0;  ///< cells with tau_p > rho_f u*^2 in the profile [-]
+  double bed_particle_stress = 0.0;  ///< tau_b = tau_p(h + z_0) of the profile [Pa]
+  double fluid_bed_stress = 0.0;     ///< rho_f u*^2 - tau_b: fluid shear stress at the bed [Pa]
+  /// RootFind: R(tau_b) of the accepted sweep; Explicit/TimeRelaxation: the bed-stress
+  /// mismatch (drag this step minus the stress the profile assumed) [Pa].
+  double residual = 0.0;
+  double total_x_drag = 0.0;  ///< sum of the x-drag added to the forces, all grains [N]
+};
+
+class CoupledWind {
+ public:
+  /// Throws std::invalid_argument listing every problem of `params` (and of the box).
+  CoupledWind(const WindParams& params, const core::PeriodicBox& box);
+
+  /// Solves the coupling for the frozen grains at bed height h [m] and time t [s] and ADDS
+  /// each grain's drag (full 3-D relative velocity, from `half_step_velocity` [m/s]) to
+  /// `force` [N]. Explicit/TimeRelaxation throw std::runtime_error when their instability
+  /// is detected; RootFind reports non-convergence in the report instead.
+  WindStepReport apply(const core::ParticleState& state, const Eigen::Matrix3Xd& half_step_velocity,
+                       double bed_height, double time, Eigen::Matrix3Xd& force);
+
+  /// u(z) of the current profile [m/s] (the log law from z_0 before the first step).
+  [[nodiscard]] double wind_speed(double z) const { return profile_.wind_speed(z); }
+  /// u at `heights` [m] into `out` [m/s].
+  void sample(std::span<const double> heights, std::span<double> out) const {
+    profile_.sample(heights, out);
+  }
+  [[nodiscard]] const WindProfile& profile() const { return profile_; }
+  [[nodiscard]] const WindStepReport& last_report() const { return report_; }
+  [[nodiscard]] double total_x_drag() const { return report_.total_x_drag; }  ///< [N]
+  [[nodiscard]] const WindParams& params() const { return params_; }
+
+  /// R(tau_b) [Pa] of one sweep for the given frozen grains (exposed for tests).
+  [[nodiscard]] double residual(const core::ParticleState& state,
+                                const Eigen::Matrix3Xd& half_step_velocity, double bed_height,
+                                double bed_particle_stress);
+
+  /// Forgets the warm start, the relaxed stress field and the instability history.
+  void reset();
+
+ private:
+  void gather(const core::ParticleState& state, const Eigen::Matrix3Xd& v, double bed_height);
+  [[nodiscard]] double sweep(double bed_particle_stress, std::vector<double>& speed) const;
+  void solve_root(WindStepReport& report);
+  void relax(WindStepReport& report, double time);
+  void drag_from_profile();
+  void add_forces(const core::ParticleState& state, const Eigen::Matrix3Xd& v,
+                  Eigen::Matrix3Xd& force, WindStepReport& report);
+  void rebuild_profile_from_drag(WindStepReport& report);
+  void rebuild_profile_from_field();
+
+  WindParams params_;
+  double inv_area_ = 0.0, stress_scale_ = 0.0, prefactor_ = 0.0, bed_height_ = 0.0;
+  WindProfile profile_;
+  WindStepReport report_;
+  std::size_t step_ = 0;
+  double warm_start_ = 0.0;  // tau_b of the previous step [Pa]
+  bool have_update_ = false;
+  double last_update_time_ = 0.0;
+  // Explicit/TimeRelaxation: relaxed tau_p per cell above h + z_0, and instability history.
+  std::vector<double> field_, fresh_field_;
+  double last_mismatch_ = 0.0;
+  int growing_alternations_ = 0;
+
+  // Workspace for the grains aloft, sorted by height (index = sorted position).
+  std::vector<std::pair<double, Eigen::Index>> order_;
+  std::vector<Eigen::Index> grain_;
+  std::vector<double> log_height_, vx_, vperp2_, x_drag_;
+  std::vector<DragFactors> factors_;
+  std::vector<std::size_t> cell_;
+  // Occupied cells: grains [group_begin, group_end_[j]) lie in cell group_cell_[j], whose top
+  // face has log-height group_log_top_[j] = ln((z_0 + (cell+1) dz)/z_0).
+  std::vector<std::size_t> group_end_, group_cell_;
+  std::vector<double> group_log_top_;
+  std::vector<Eigen::Index> below_;  // AllGrains: grains at or below h + z_0 (still air)
+  std::vector<double> speed_, best_speed_, group_tau_scratch_;
+};
+
+}  // namespace saltation::wind
