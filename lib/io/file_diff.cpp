@@ -176,12 +176,20 @@ std::vector<std::string> default_diff_ignores() {
           "wall_time"};
 }
 
+namespace {
+std::string shortest(double x) {
+  std::ostringstream os;
+  os << x;  // "-1", "1e-06", "nan": readable in a message
+  return os.str();
+}
+}  // namespace
+
 std::vector<std::string> DiffOptions::validate() const {
   std::vector<std::string> problems;
   if (!(atol >= 0.0 && std::isfinite(atol)))
-    problems.push_back("atol = " + std::to_string(atol) + ": allowed [0, inf)");
+    problems.push_back("atol = " + shortest(atol) + ": allowed [0, inf)");
   if (!(rtol >= 0.0 && std::isfinite(rtol)))
-    problems.push_back("rtol = " + std::to_string(rtol) + ": allowed [0, inf)");
+    problems.push_back("rtol = " + shortest(rtol) + ": allowed [0, inf)");
   for (const auto& p : config_paths)
     if (p.empty() || p.front() != '/') problems.push_back("config_paths entry '" + p + "': must start with '/'");
   for (const auto& p : informational)
