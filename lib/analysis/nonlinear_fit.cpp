@@ -1,5 +1,6 @@
 #include "analysis/nonlinear_fit.hpp"
 
+#include <gsl/gsl_blas.h>
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_multifit_nlinear.h>
@@ -196,7 +197,12 @@ FitSummary fit_curve(const FitModel& model, std::span<const double> x, std::span
   gsl_vector_const_view x0 = gsl_vector_const_view_array(initial.data(), p);
   int status = gsl_multifit_nlinear_init(&x0.vector, &fdf, w.get());
   int info = 0;
-  if (status == GSL_SUCCESS)
+  // A zero residual at the start is already the solution; GSL's trust region would reject
+  // every (zero) step as non-decreasing and run to max_iterations.
+  const bool exact_start =
+      status == GSL_SUCCESS && gsl_blas_dnrm2(gsl_multifit_nlinear_residual(w.get())) == 0.0;
+  if (exact_start) info = 1;
+  if (status == GSL_SUCCESS && !exact_start)
     status = gsl_multifit_nlinear_driver(static_cast<std::size_t>(options.max_iterations),
                                          options.step_tolerance, options.gradient_tolerance,
                                          options.function_tolerance, nullptr, nullptr, &info, w.get());
@@ -240,6 +246,16 @@ FitSummary fit_curve(const FitModel& model, std::span<const double> x, std::span
   s.residual_sum_of_squares = rss;
   s.residual_std = std::sqrt(chi2 / s.dof);
   s.t_quantile = student_t_quantile(options.confidence_level, s.dof);
+  // A residual at the rounding level of the data is a solution even when GSL's trust region
+  // stalled on it (every step of a zero-residual problem looks non-decreasing).
+  double data_norm2 = 0.0;
+  for (std::size_t i = 0; i < n; ++i) data_norm2 += std::pow(y[i] * inverse_sigma(pr, i), 2);
+  constexpr double rounding_level = 1e-24;  // (1e-12 relative)²
+  if ((s.status == FitStatus::max_iterations || s.status == FitStatus::no_progress) &&
+      chi2 <= rounding_level * data_norm2) {
+    s.status = FitStatus::converged;
+    s.message = "converged: residual at rounding level";
+  }
   if (!std::isfinite(chi2)) {
     s.status = FitStatus::non_finite;
     s.message = "the model is not finite at the final parameters";
