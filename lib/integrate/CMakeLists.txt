@@ -1,3 +1,3 @@
-saltation_add_component(integrate SOURCES verlet.cpp time_step.cpp dem_step.cpp
+saltation_add_component(integrate SOURCES verlet.cpp time_step.cpp dem_step.cpp granular_bed.cpp collision_check.cpp
                         PUBLIC_DEPS saltation::core saltation::neighbor saltation::contact
                         PRIVATE_DEPS fmt::fmt)
