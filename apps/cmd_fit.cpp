@@ -1,0 +1,129 @@
+// `saltation fit FILE...`: the saturation fit of Eq. (5), its bootstrap interval and the
+// plateau values for the samples of one shear velocity (one file per sample, or one file
+// holding the ensemble average). Human table or --json; --out writes the JSON too.
+#include <fmt/core.h>
+
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "analysis/plateau.hpp"
+#include "analysis/saturation_fit.hpp"
+#include "command_registry.hpp"
+#include "fit_input.hpp"
+
+namespace {
+
+using namespace saltation::analysis;
+
+struct FitArgs {
+  std::vector<std::string> files;
+  bool json = false;
+  std::string out;
+  double window = 0.2;
+  double tail = 1.0 / 3.0;
+  int bootstrap = 1000;
+  std::uint64_t seed = 1;
+  std::string selection = "measured";
+};
+
+// NaN is not JSON: write null.
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json to_json(const Estimate& e) {
+  return {{"value", number(e.value)}, {"standard_error", number(e.standard_error)},
+          {"lower95", number(e.lower)}, {"upper95", number(e.upper)}};
+}
+
+void run_fit(const FitArgs& a) {
+  std::vector<TransportSeries> samples;
+  for (const auto& f : a.files) samples.push_back(saltation::app::read_transport_series(f));
+  SaturationFitOptions so;
+  so.window_half_width = a.window;
+  so.initial_tail_fraction = a.tail;
+  if (a.selection == "curve") so.selection = WindowSelection::fitted_curve;
+  else if (a.selection != "measured")
+    throw std::invalid_argument(fmt::format("--selection = '{}' (must be 'measured' or 'curve')", a.selection));
+  const TransportSeries avg = average_samples(samples);
+  const SaturationFit sat = fit_saturation(avg, so);
+  PlateauOptions po;
+  po.tail_fraction = a.tail;
+  const PlateauEstimate plat = estimate_plateau(samples, po);
+  BootstrapInterval boot;
+  boot.status = BootstrapStatus::too_few_samples;
+  boot.lower = boot.upper = boot.median = std::nan("");
+  if (samples.size() >= 2 && a.bootstrap > 0) {
+    BootstrapOptions bo;
+    bo.replicates = a.bootstrap;
+    bo.seed = a.seed;
+    boot = bootstrap_saturation_length(samples, so, bo);
+  }
+
+  nlohmann::json j;
+  j["files"] = a.files;
+  j["samples"] = samples.size();
+  j["saturation_fit"] = {
+      {"status", to_string(sat.status)}, {"message", sat.message},
+      {"window_selection", a.selection}, {"window_half_width", a.window},
+      {"saturated_flux_kg_per_m_s", to_json(sat.saturated_flux)},
+      {"offset_m", to_json(sat.offset)}, {"saturation_length_m", to_json(sat.saturation_length)},
+      {"window_iterations", sat.window_iterations}, {"window_points", sat.window_points},
+      {"window_time_s", {number(sat.window_begin_time), number(sat.window_end_time)}},
+      {"window_distance_m", {number(sat.window_begin_distance), number(sat.window_end_distance)}},
+      {"points_above_window", sat.points_above_window},
+      {"residual_std", number(sat.fit.residual_std)}, {"dof", sat.fit.dof}};
+  j["bootstrap_saturation_length_m"] = {
+      {"status", to_string(boot.status)}, {"lower95", number(boot.lower)},
+      {"upper95", number(boot.upper)}, {"median", number(boot.median)},
+      {"replicates", boot.replicates}, {"successful", boot.successful}, {"seed", a.seed}};
+  j["plateau"] = {{"verdict", to_string(plat.verdict)}, {"message", plat.message},
+                  {"time_s", {plat.begin_time, plat.end_time}},
+                  {"mass_kg_per_m2", to_json(plat.mass)}, {"velocity_m_per_s", to_json(plat.velocity)},
+                  {"flux_kg_per_m_s", to_json(plat.flux)}, {"c_v", to_json(plat.velocity_shape)}};
+  if (!a.out.empty()) {
+    std::ofstream o(a.out);
+    if (!o) throw std::runtime_error(fmt::format("--out = '{}': cannot open for writing", a.out));
+    o << j.dump(2) << "\n";
+  }
+  if (a.json) {
+    fmt::print("{}\n", j.dump(2));
+    return;
+  }
+  const auto row = [](const char* name, const Estimate& e, const char* unit) {
+    fmt::print("  {:<22} {:>12.6g} ± {:<10.3g} [{:.6g}, {:.6g}] {}\n", name, e.value, e.standard_error,
+               e.lower, e.upper, unit);
+  };
+  fmt::print("saturation fit (Eq. 5), {} sample(s): {} — {}\n", samples.size(), to_string(sat.status), sat.message);
+  row("Q_s", sat.saturated_flux, "kg/(m s)");
+  row("x_0", sat.offset, "m");
+  row("L_s (fit, 95 % t)", sat.saturation_length, "m");
+  fmt::print("  {:<22} [{:.6g}, {:.6g}] m ({}, {}/{} replicates)\n", "L_s bootstrap 95 %", boot.lower,
+             boot.upper, to_string(boot.status), boot.successful, boot.replicates);
+  fmt::print("  window: t in [{:.4g}, {:.4g}] s, {} points, {} iterations, {} points above it\n",
+             sat.window_begin_time, sat.window_end_time, sat.window_points, sat.window_iterations,
+             sat.points_above_window);
+  fmt::print("plateau: {}\n", plat.message);
+  row("M_s", plat.mass, "kg/m^2");
+  row("V_s", plat.velocity, "m/s");
+  row("Q_s (plateau)", plat.flux, "kg/(m s)");
+  row("c_v", plat.velocity_shape, "-");
+}
+
+void register_fit(CLI::App& parent) {
+  auto* cmd = parent.add_subcommand("fit", "Fit the saturation length (Eq. 5) and plateau values of one u*");
+  auto a = std::make_shared<FitArgs>();
+  cmd->add_option("files", a->files, "CSV (t,M,Q[,V,P]) or HDF5 files, one per sample")->required();
+  cmd->add_flag("--json", a->json, "Print as JSON");
+  cmd->add_option("--out", a->out, "Also write the JSON summary to this file");
+  cmd->add_option("--window", a->window, "Window half width |1 - Q/Q_s| < w (default 0.2)");
+  cmd->add_option("--tail", a->tail, "Late fraction of the run for the plateau (default 1/3)");
+  cmd->add_option("--bootstrap", a->bootstrap, "Bootstrap replicates over samples (default 1000, 0 = off)");
+  cmd->add_option("--seed", a->seed, "Bootstrap seed (default 1)");
+  cmd->add_option("--selection", a->selection, "Window on 'measured' Q (paper) or the fitted 'curve'");
+  cmd->callback([a] { run_fit(*a); });
+}
+const saltation::app::CommandRegistration reg{"fit", register_fit};
+}  // namespace

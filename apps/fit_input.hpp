@@ -1,0 +1,22 @@
+#pragma once
+// Input for `saltation fit`: a transport time series from a CSV file or an HDF5 run or
+// ensemble file (datasets /timeseries/time, /timeseries/M, /timeseries/Q, /timeseries/V).
+#include <filesystem>
+#include <string>
+
+#include "analysis/transport_series.hpp"
+
+namespace saltation::app {
+
+/// CSV: '#' lines are comments; the first other line names the columns (comma separated):
+/// t|time [s], M|mass [kg/m²], Q|flux [kg/(m s)], optional V|velocity [m/s] (checked against
+/// Q/M) and P|momentum_flux [kg/s²]. Throws std::runtime_error naming file, line and column.
+[[nodiscard]] analysis::TransportSeries read_transport_csv(const std::filesystem::path& path);
+
+/// HDF5 through lib/io. Throws std::runtime_error naming the file and the missing dataset.
+[[nodiscard]] analysis::TransportSeries read_transport_hdf5(const std::filesystem::path& path);
+
+/// By extension: .h5/.hdf5 → HDF5, anything else → CSV.
+[[nodiscard]] analysis::TransportSeries read_transport_series(const std::filesystem::path& path);
+
+}  // namespace saltation::app
