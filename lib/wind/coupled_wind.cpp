@@ -155,7 +155,14 @@ void CoupledWind::solve_root(WindStepReport& report) {
     }
     const double tol1 = 2.0 * eps * std::abs(b) + xfloor;
     const double xm = 0.5 * (c - b);
-    if (std::abs(xm) <= tol1) break;  // bracket at round-off: R jumps too steeply here
+    if (std::abs(xm) <= tol1) {
+      // The root is located to round-off in tau_b, yet |R| is not small: R is continuous but
+      // rises like (tau_c - tau_b)^(1/2^k) below the branch point tau_c = rho u*^2 when k
+      // dense layers of slow grains each take the stress to it (each layer's wind is the
+      // square root of the stress the layer below left). No double closer to the root exists.
+      report.root_at_round_off = true;
+      break;
+    }
     if (std::abs(e) >= tol1 && std::abs(fa) > std::abs(fb)) {
       const double s = fb / fa;
       double p, q;
@@ -185,7 +192,7 @@ void CoupledWind::solve_root(WindStepReport& report) {
     b += std::abs(d) > tol1 ? d : std::copysign(tol1, xm);
     fb = evaluate(b);
   }
-  report.converged = best_abs < ftol;
+  report.converged = best_abs < ftol || report.root_at_round_off;
 }
 
 void CoupledWind::drag_from_profile() {

@@ -27,7 +27,12 @@ namespace saltation::wind {
 
 struct WindStepReport {
   int sweeps = 0;          ///< upward sweeps of the grains this step [-]
-  bool converged = true;   ///< RootFind: |R| < tolerance rho_f u*^2 within max_sweeps
+  /// RootFind: |R| < tolerance rho_f u*^2, or the bracket shrank to round-off in tau_b
+  /// (root_at_round_off), within max_sweeps.
+  bool converged = true;
+  /// RootFind: the root was bracketed to adjacent doubles while |R| >= tolerance (R is
+  /// near-discontinuous just below the branch point rho_f u*^2; see coupled_wind.cpp).
+  bool root_at_round_off = false;
   bool profile_updated = false;  ///< false while update_interval holds the profile fixed
   std::size_t grains_aloft = 0;          ///< grains with centre above h + z_0 [-]
   std::size_t imaginary_root_cells = 0;  ///< cells with tau_p > rho_f u*^2 in the profile [-]

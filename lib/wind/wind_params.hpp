@@ -43,7 +43,9 @@ struct WindParams {
   double update_interval = 0.0;    ///< [s] recompute the profile this often; 0 = every step
   double relaxation_weight = 0.1;  ///< w [-] of TimeRelaxation (Explicit is w = 1)
   double tolerance = 1e-6;         ///< |R| < tolerance * rho_f u*^2 ends the root find [-]
-  int max_sweeps = 60;             ///< sweeps per step before RootFind reports non-convergence
+  /// Sweeps per step before RootFind reports non-convergence: bisection from a bracket of
+  /// ~1e4 rho_f u*^2 down to round-off takes ~70, which near-discontinuous R needs.
+  int max_sweeps = 100;
   /// Explicit/TimeRelaxation stop with an error after this many consecutive steps in which
   /// the bed-stress mismatch alternated in sign without decaying (the instability of §5).
   int instability_steps = 5;
