@@ -8,7 +8,6 @@
 #include "core/random.hpp"
 #include "sim/placement.hpp"
 #include "sim/simulation.hpp"
-#include "wind/bed_height.hpp"
 
 namespace saltation::sim {
 namespace {
@@ -61,7 +60,9 @@ PreparedBed prepare_bed(const SimulationConfig& config, const SettleProgress& pr
   bed.settle_time = sim.time();
   bed.kinetic_energy_ratio = ratio;
   bed.state = sim.state();
-  bed.bed_height = wind::bed_height(bed.state, box, config.bed_height, d);
+  // h of the settled bed by the configured definition, for the launch heights.
+  Simulation windy(config, bed.state, Forcing::Wind);
+  bed.bed_height = windy.bed_height();
   return bed;
 }
 

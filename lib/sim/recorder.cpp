@@ -3,7 +3,6 @@
 #include <cmath>
 #include <fmt/core.h>
 
-#include "wind/bed_height.hpp"
 
 namespace saltation::sim {
 
@@ -27,26 +26,12 @@ Recorder::Recorder(const SimulationConfig& config)
   profiles_.bin_height = config.measurement.profile_bin_diameters * config.grains.sizes.mean_diameter;
 }
 
-std::array<double, 3> bed_heights_all_definitions(const Simulation& sim) {
-  std::array<double, 3> h{};
-  const double d = sim.config().grains.sizes.mean_diameter;
-  const wind::BedHeightDefinition definitions[3] = {wind::BedHeightDefinition::SolidFraction,
-                                                    wind::BedHeightDefinition::Wind,
-                                                    wind::BedHeightDefinition::Geometric};
-  for (int k = 0; k < 3; ++k) {
-    wind::BedHeightParams params = sim.config().bed_height;
-    params.definition = definitions[k];
-    h[static_cast<std::size_t>(k)] = wind::bed_height(sim.state(), sim.box(), params, d, &sim.wind());
-  }
-  return h;
-}
-
 void Recorder::sample(Simulation& sim) {
   const auto& state = sim.state();
   const auto& box = sim.box();
   const double d = config_.grains.sizes.mean_diameter;
   const StepDiagnostics diag = sim.take_diagnostics();
-  const auto heights = bed_heights_all_definitions(sim);
+  const auto heights = sim.bed_heights_all_definitions();
 
   series_.append("time", sim.time(), "s");
   series_.append("bed_height", sim.bed_height(), "m");

@@ -50,7 +50,4 @@ class Recorder {
   ProfileSeries profiles_;
 };
 
-/// h by every definition of model.md §6 for the current state, indexed like Selection.
-[[nodiscard]] std::array<double, 3> bed_heights_all_definitions(const Simulation& sim);
-
 }  // namespace saltation::sim

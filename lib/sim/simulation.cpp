@@ -1,5 +1,6 @@
 #include "sim/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/core.h>
 #include <stdexcept>
@@ -30,6 +31,20 @@ namespace {
 // that the candidate list stays short. A fifth of a diameter is LAMMPS's usual choice.
 constexpr double kSkinDiameters = 0.2;
 
+wind::BedHeightParams bed_height_params(const SimulationConfig& config) {
+  wind::BedHeightParams p = config.bed_height;
+  p.mean_diameter = config.grains.sizes.mean_diameter;  // one d for the whole model
+  return p;
+}
+
+wind::WindParams bottom_wind_params(const SimulationConfig& config) {
+  wind::WindParams p = config.wind;
+  p.drag_application = wind::DragApplication::AllGrains;
+  p.coupling = wind::Coupling::RootFind;
+  p.update_interval = 0.0;
+  return p;
+}
+
 std::uint64_t steps_in(double interval, double dt) {
   return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval / dt)));
 }
@@ -53,6 +68,8 @@ Simulation::Simulation(const SimulationConfig& config, core::ParticleState state
                                                        config.grains.density))),
       neighbors_(kSkinDiameters * config.grains.sizes.mean_diameter),
       wind_(config.wind, box_),
+      bed_(bed_height_params(config), box_),
+      bottom_wind_(bottom_wind_params(config), box_),
       bed_height_every_(steps_in(config.time.bed_height_interval, dt_)) {
   if (config.run.bottom_layer == BottomLayer::Fixed) {
     const double z_fix = config.run.fixed_layer_height_diameters * config.grains.sizes.mean_diameter;
@@ -88,12 +105,36 @@ void Simulation::step() {
   check_sanity();
 }
 
+// Sorting the candidate pairs (each as (min, max)) makes the order in which contact
+// forces are summed independent of when the list was last rebuilt: pairs out of contact
+// add nothing, so the forces depend only on the state. A resumed run, which rebuilds at
+// other steps than an uninterrupted one, is then bit-identical to it.
+void Simulation::canonicalise_pairs() {
+  const auto& raw = neighbors_.pairs();
+  keys_.resize(raw.size());
+  for (std::size_t p = 0; p < raw.size(); ++p) {
+    const std::uint64_t a = std::min(raw.first[p], raw.second[p]);
+    const std::uint64_t b = std::max(raw.first[p], raw.second[p]);
+    keys_[p] = (a << 32) | b;
+  }
+  std::sort(keys_.begin(), keys_.end());
+  pairs_.first.resize(keys_.size());
+  pairs_.second.resize(keys_.size());
+  for (std::size_t p = 0; p < keys_.size(); ++p) {
+    pairs_.first[p] = static_cast<std::uint32_t>(keys_[p] >> 32);
+    pairs_.second[p] = static_cast<std::uint32_t>(keys_[p] & 0xFFFFFFFFu);
+  }
+}
+
 void Simulation::compute_forces() {
-  if (neighbors_.update(state_, box_)) ++diagnostics_.neighbor_rebuilds;
+  if (neighbors_.update(state_, box_)) {
+    ++diagnostics_.neighbor_rebuilds;
+    canonicalise_pairs();
+  }
   state_.force.setZero();
   state_.force.row(2) = -config_.grains.gravity * state_.mass.transpose();
   contact::ContactStats stats;
-  contact::accumulate_contact_forces(state_, state_.velocity, neighbors_.pairs(), box_, law_,
+  contact::accumulate_contact_forces(state_, state_.velocity, pairs_, box_, law_,
                                      state_.force, stats);
   contact::accumulate_wall_forces(state_, state_.velocity, box_, law_, state_.force, stats);
   diagnostics_.max_overlap_ratio = std::max(diagnostics_.max_overlap_ratio, stats.max_overlap_ratio);
@@ -111,8 +152,37 @@ void Simulation::compute_forces() {
 void Simulation::update_bed_height() {
   // Bed preparation has no wind, so nothing depends on h there.
   if (forcing_ != Forcing::Wind) return;
-  bed_height_ = wind::bed_height(state_, box_, config_.bed_height, config_.grains.sizes.mean_diameter);
+  bed_height_ = bed_height_by(config_.bed_height.definition);
   next_bed_height_step_ = step_ + bed_height_every_;
+}
+
+double Simulation::bed_height_by(wind::BedHeightDefinition definition) {
+  switch (definition) {
+    case wind::BedHeightDefinition::SolidFraction:
+      (void)bed_.solid_fraction(state_);
+      return bed_.solid_fraction_height();
+    case wind::BedHeightDefinition::Geometric:
+      return bed_.geometric_height(state_);
+    case wind::BedHeightDefinition::Wind:
+      return wind_based_bed_height();
+  }
+  return 0.0;
+}
+
+double Simulation::wind_based_bed_height() {
+  // Reset first: its warm start would otherwise carry history that checkpoints do not keep.
+  bottom_wind_.reset();
+  scratch_force_.setZero(3, state_.position.cols());
+  (void)bottom_wind_.apply(state_, state_.velocity, 0.0, time_, scratch_force_);
+  const double z_max = state_.position.row(2).maxCoeff() + config_.grains.sizes.mean_diameter;
+  return bed_.wind_height([this](double z) { return bottom_wind_.wind_speed(z); },
+                          config_.wind.shear_velocity, z_max);
+}
+
+std::array<double, 3> Simulation::bed_heights_all_definitions() {
+  return {bed_height_by(wind::BedHeightDefinition::SolidFraction),
+          bed_height_by(wind::BedHeightDefinition::Wind),
+          bed_height_by(wind::BedHeightDefinition::Geometric)};
 }
 
 void Simulation::hold_fixed_grains() {

@@ -1,6 +1,7 @@
 #pragma once
 // The Simulation owns one run: the grains, the box, the neighbour list and the wind.
 // step() is the method section of the paper in code (see simulation.cpp).
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include "core/periodic_box.hpp"
 #include "neighbor/verlet_list.hpp"
 #include "sim/config.hpp"
+#include "wind/bed_height.hpp"
 #include "wind/coupled_wind.hpp"
 
 namespace saltation::sim {
@@ -69,12 +71,19 @@ class Simulation {
 
   [[nodiscard]] ResumeState resume_state() const;
 
+  /// h by every definition of model.md §6 for the current state, in the order
+  /// SolidFraction, Wind, Geometric (for the measurements; costs a few sweeps).
+  [[nodiscard]] std::array<double, 3> bed_heights_all_definitions();
+
  private:
   struct NoInitialForces {};
   Simulation(const SimulationConfig& config, core::ParticleState state, Forcing forcing,
              NoInitialForces);
   void compute_forces();
+  void canonicalise_pairs();
   void update_bed_height();
+  [[nodiscard]] double bed_height_by(wind::BedHeightDefinition definition);
+  [[nodiscard]] double wind_based_bed_height();
   void hold_fixed_grains();
   void check_sanity() const;
 
@@ -85,7 +94,14 @@ class Simulation {
   double dt_;
   contact::ContactLaw law_;
   neighbor::VerletList neighbors_;
+  neighbor::PairList pairs_;          // the list's pairs in canonical order
+  std::vector<std::uint64_t> keys_;   // workspace of canonicalise_pairs()
   wind::CoupledWind wind_;
+  wind::BedHeight bed_;
+  // The Wind definition of h needs a profile computed from z = 0 with drag on all grains;
+  // this second wind and its scratch forces exist only for it.
+  wind::CoupledWind bottom_wind_;
+  Eigen::Matrix3Xd scratch_force_;
   std::vector<std::uint32_t> fixed_grains_;
   double time_ = 0.0;
   std::uint64_t step_ = 0;

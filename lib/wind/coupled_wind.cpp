@@ -38,6 +38,34 @@ void CoupledWind::reset() {
   step_ = 0;
 }
 
+std::vector<double> CoupledWind::save_state() const {
+  std::vector<double> saved{warm_start_, have_update_ ? 1.0 : 0.0, last_update_time_,
+                            last_mismatch_, static_cast<double>(growing_alternations_),
+                            static_cast<double>(step_)};
+  saved.insert(saved.end(), field_.begin(), field_.end());
+  return saved;
+}
+
+void CoupledWind::restore_state(std::span<const double> saved) {
+  constexpr std::size_t kScalars = 6;
+  if (saved.empty()) {
+    reset();
+    return;
+  }
+  if (saved.size() < kScalars)
+    throw std::invalid_argument("CoupledWind::restore_state: saved state has " +
+                                std::to_string(saved.size()) + " values, fewer than " +
+                                std::to_string(kScalars));
+  warm_start_ = saved[0];
+  // With a held profile the first step after a restore must recompute it.
+  have_update_ = params_.update_interval > 0.0 ? false : saved[1] != 0.0;
+  last_update_time_ = saved[2];
+  last_mismatch_ = saved[3];
+  growing_alternations_ = static_cast<int>(saved[4]);
+  step_ = static_cast<std::size_t>(saved[5]);
+  field_.assign(saved.begin() + kScalars, saved.end());
+}
+
 void CoupledWind::gather(const core::ParticleState& state, const Eigen::Matrix3Xd& v,
                          double bed_height) {
   bed_height_ = bed_height;

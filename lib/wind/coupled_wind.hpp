@@ -75,6 +75,14 @@ class CoupledWind {
   /// Forgets the warm start, the relaxed stress field and the instability history.
   void reset();
 
+  /// The memory that carries from one step to the next (warm start, relaxed field,
+  /// instability history), for checkpoints: a run restored with restore_state() continues
+  /// bit-identically. With update_interval > 0 the held profile itself is not saved; the
+  /// first step after a restore recomputes it.
+  [[nodiscard]] std::vector<double> save_state() const;
+  /// Restores what save_state() returned; throws std::invalid_argument if it is malformed.
+  void restore_state(std::span<const double> saved);
+
  private:
   void gather(const core::ParticleState& state, const Eigen::Matrix3Xd& v, double bed_height);
   [[nodiscard]] double sweep(double bed_particle_stress, std::vector<double>& speed) const;
