@@ -1,0 +1,50 @@
+#pragma once
+// The work `saltation bench` times: a granular state (gravity, contacts, wall; no wind)
+// with its contact law, either read from a LAMMPS data file or settled here.
+#include <cstdint>
+#include <string>
+
+#include "contact/contact_law.hpp"
+#include "core/particle_state.hpp"
+#include "core/periodic_box.hpp"
+
+namespace saltation::app {
+
+/// Which contact parameters the bench runs.
+enum class BenchParams {
+  /// ../shared/bench/lammps/params.lmp: kn = k_w = 2000 N/m, normal-only dashpot with
+  /// LAMMPS's gamma_n = const * m_eff fixed by e = 0.65 (mean pair) / 0.5 (wall, mean
+  /// grain), closed form, attractive force kept, dt = 2e-7 s.
+  Lammps,
+  /// The production model: ContactParams{} (k = 1 N/m, full-velocity dashpot, per-pair
+  /// numerical calibration), dt = time_step_for(..., 30 steps per shortest collision).
+  Production,
+};
+
+struct BenchSetup {
+  core::PeriodicBox box;
+  core::ParticleState state;
+  contact::ContactLaw law;
+  double time_step = 0.0;  ///< [s]
+  double skin = 0.0;       ///< [m]
+  double gravity = 9.81;   ///< [m/s^2]
+  std::string source;      ///< file read, or how the state was made
+};
+
+struct BenchRun {
+  double seconds = 0.0;              ///< wall time of the step loop [s]
+  std::uint64_t steps = 0;
+  std::uint64_t rebuilds = 0;
+  contact::ContactStats stats;
+  double kinetic_energy = 0.0;       ///< at the end [J]
+  double position_checksum = 0.0;    ///< sum of all coordinates at the end [m]
+};
+
+/// The contact law and time step of `params` for mean grain mass m̄ and smallest mass.
+void set_bench_law(BenchSetup& setup, BenchParams params, double mean_grain_mass,
+                   double smallest_grain_mass);
+
+/// Steps a private copy of setup.state `steps` times and times the loop.
+[[nodiscard]] BenchRun run_bench_copy(const BenchSetup& setup, std::uint64_t steps);
+
+}  // namespace saltation::app

@@ -1,0 +1,188 @@
+// `saltation bench`: particle-steps per second of the granular core (gravity, contacts,
+// wall; no wind) on one thread and on all cores, on the state LAMMPS's granular package
+// runs in ../shared/bench/lammps/ (--lammps-data) or on a bed settled here.
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <latch>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "bench_state.hpp"
+#include "command_registry.hpp"
+#include "core/random.hpp"
+#include "integrate/granular_bed.hpp"
+#include "lammps_data.hpp"
+
+namespace {
+using namespace saltation;
+using app::BenchParams;
+
+constexpr double d = 200e-6;  // mean diameter [m] (model.md §1)
+
+struct BenchOptions {
+  std::string lammps_data;
+  std::uint64_t steps = 20000;
+  unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  std::string params;  // "" = lammps for a data file, production otherwise
+  std::size_t grains = 1410;
+  std::size_t launch = 0;
+  double skin_diameters = 0.2;
+  double settle_time = 1.0;  // [s]
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+
+// Re-launches the `count` highest grains 2-72 d above the bed at v = (1.9, 0, -0.5) m/s
+// (what ../shared/bench/lammps/in.prep does), placed without overlap.
+void launch_highest(core::ParticleState& s, const core::PeriodicBox& box, std::size_t count,
+                    core::Rng& rng) {
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(s.position.cols()));
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<Eigen::Index>(i);
+  std::sort(order.begin(), order.end(),
+            [&](Eigen::Index a, Eigen::Index b) { return s.position(2, a) > s.position(2, b); });
+  count = std::min(count, order.size());
+  const double surface = count < order.size() ? s.position(2, order[count]) : 0.0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const Eigen::Index i = order[k];
+    for (int attempt = 0;; ++attempt) {
+      const Eigen::Vector3d x(core::uniform(rng, 0, box.length_x), core::uniform(rng, 0, box.length_y),
+                              surface + core::uniform(rng, 2.0, 72.0) * d);
+      bool free = true;
+      for (Eigen::Index j = 0; j < s.position.cols() && free; ++j)
+        free = j == i || box.minimum_image(x - s.position.col(j)).norm() > s.radius[i] + s.radius[j];
+      if (free) {
+        s.position.col(i) = x;
+        s.velocity.col(i) = Eigen::Vector3d(1.9, 0.0, -0.5);
+        break;
+      }
+      if (attempt > 100000) throw std::runtime_error("bench: no free place to launch a grain");
+    }
+  }
+}
+
+app::BenchSetup make_setup(const BenchOptions& o) {
+  app::BenchSetup setup;
+  setup.skin = o.skin_diameters * d;
+  const std::map<std::string, BenchParams> names{{"lammps", BenchParams::Lammps},
+                                                 {"production", BenchParams::Production}};
+  std::string params = o.params;
+  if (params.empty()) params = o.lammps_data.empty() ? "production" : "lammps";
+  const BenchParams which = names.at(params);
+  if (!o.lammps_data.empty()) {
+    app::LammpsData data = app::read_lammps_data(o.lammps_data);
+    setup.box = data.box;
+    setup.state = std::move(data.state);
+    // LAMMPS calibrates gamma_n for the mean pair of d = 200 um (params.lmp: mref).
+    set_bench_law(setup, which, core::sphere_mass(d, 2650.0), setup.state.mass.minCoeff());
+    setup.source = o.lammps_data;
+    return setup;
+  }
+  setup.box = core::PeriodicBox{.length_x = 50 * d, .length_y = 7.5 * d, .height = 400 * d};
+  integrate::BedParams bed;
+  bed.grains = o.grains;
+  bed.skin = setup.skin;
+  bed.max_settle_time = o.settle_time;
+  const double d_min = d * (1.0 - bed.sizes.truncation_sigmas * bed.sizes.relative_std);
+  set_bench_law(setup, which, core::sphere_mass(d, bed.density), core::sphere_mass(d_min, bed.density));
+  core::Rng rng(o.seed);
+  integrate::SettledBed settled = integrate::rain_and_settle(setup.box, setup.law, setup.time_step, bed, rng);
+  setup.state = std::move(settled.state);
+  launch_highest(setup.state, setup.box, o.launch, rng);
+  setup.source = fmt::format("bed of {} grains settled here for {:.3f} s (KE/(N m g d) = {:.2g}), "
+                             "{} highest re-launched, seed {}",
+                             o.grains, settled.settle_time, settled.kinetic_energy_ratio, o.launch, o.seed);
+  return setup;
+}
+
+void run_bench(const BenchOptions& o) {
+  const app::BenchSetup setup = make_setup(o);
+  const double n = static_cast<double>(setup.state.size());
+  const app::BenchRun one = app::run_bench_copy(setup, o.steps);
+  std::vector<app::BenchRun> runs(o.threads);
+  {
+    std::latch start(static_cast<std::ptrdiff_t>(o.threads));
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < o.threads; ++t)
+      pool.emplace_back([&, t] {
+        start.arrive_and_wait();
+        runs[t] = app::run_bench_copy(setup, o.steps);
+      });
+    for (auto& th : pool) th.join();
+  }
+  double slowest = 0.0;
+  bool identical = true;
+  for (const auto& r : runs) {
+    slowest = std::max(slowest, r.seconds);
+    identical = identical && r.position_checksum == one.position_checksum;
+  }
+  const double steps = static_cast<double>(o.steps);
+  const double rate_one = n * steps / one.seconds;
+  const double rate_all = static_cast<double>(o.threads) * n * steps / slowest;
+  const double contacts_per_step = static_cast<double>(one.stats.contacts) / steps;
+  const char* note = "all cores = one independent copy of the state per thread, run concurrently "
+                     "(how ensembles use cores); rate = threads * grains * steps / slowest thread";
+  if (o.json) {
+    nlohmann::json j{{"source", setup.source},
+                     {"grains", setup.state.size()},
+                     {"steps", o.steps},
+                     {"time_step_s", setup.time_step},
+                     {"skin_m", setup.skin},
+                     {"stiffness_N_per_m", setup.law.stiffness},
+                     {"dashpot_direction", contact::to_string(setup.law.dashpot_direction)},
+                     {"damping_scheme", contact::to_string(setup.law.damping_scheme)},
+                     {"particle_steps_per_s_one_thread", rate_one},
+                     {"threads", o.threads},
+                     {"particle_steps_per_s_all_cores", rate_all},
+                     {"particle_steps_per_s_per_core_all_cores", rate_all / o.threads},
+                     {"seconds_one_thread", one.seconds},
+                     {"neighbor_rebuilds", one.rebuilds},
+                     {"contacts_per_step", contacts_per_step},
+                     {"wall_contacts_per_step", static_cast<double>(one.stats.wall_contacts) / steps},
+                     {"max_overlap_ratio", one.stats.max_overlap_ratio},
+                     {"deep_overlaps", one.stats.deep_overlaps},
+                     {"final_kinetic_energy_J", one.kinetic_energy},
+                     {"copies_bit_identical", identical},
+                     {"note", note}};
+    fmt::print("{}\n", j.dump(2));
+    return;
+  }
+  fmt::print("state: {} ({} grains)\n", setup.source, setup.state.size());
+  fmt::print("law: k = {} N/m, dashpot {}, damping {}, dt = {:.4g} s, skin = {:.3g} m; {} steps\n",
+             setup.law.stiffness, contact::to_string(setup.law.dashpot_direction),
+             contact::to_string(setup.law.damping_scheme), setup.time_step, setup.skin, o.steps);
+  fmt::print("one thread:  {:.4g} particle-steps/s ({:.3f} s; {} neighbour rebuilds, {:.1f} "
+             "contacts/step, max overlap {:.3g} d)\n",
+             rate_one, one.seconds, one.rebuilds, contacts_per_step, one.stats.max_overlap_ratio);
+  fmt::print("all cores:   {:.4g} particle-steps/s with {} threads ({:.4g} per core){}\n", rate_all,
+             o.threads, rate_all / o.threads, identical ? "" : "  WARNING: copies differ");
+  fmt::print("({})\n", note);
+  fmt::print("bench_particle_steps_per_s={:.6g}\n", rate_one);
+}
+
+void register_bench(CLI::App& parent) {
+  auto* cmd = parent.add_subcommand("bench", "Particle-steps per second of the granular core "
+                                             "(gravity + contacts, no wind)");
+  auto o = std::make_shared<BenchOptions>();
+  cmd->add_option("--lammps-data", o->lammps_data,
+                  "start state: LAMMPS data file (atom style sphere), e.g. ../shared/bench/lammps/bench.data");
+  cmd->add_option("--steps", o->steps, "steps to time")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", o->threads, "concurrent copies for the all-cores figure")
+      ->capture_default_str()->check(CLI::Range(1u, 1024u));
+  cmd->add_option("--params", o->params,
+                  "lammps (the LAMMPS bench's contacts and dt) | production (the model's defaults); "
+                  "default: lammps with --lammps-data, production otherwise")
+      ->check(CLI::IsMember({"lammps", "production"}));
+  cmd->add_option("--grains", o->grains, "grains of a bed settled here")->capture_default_str();
+  cmd->add_option("--launch", o->launch, "re-launch this many of the highest grains (own bed)")
+      ->capture_default_str();
+  cmd->add_option("--skin", o->skin_diameters, "Verlet skin [d]")->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--settle-time", o->settle_time, "max settling time of an own bed [s]")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of an own bed")->capture_default_str();
+  cmd->add_flag("--json", o->json, "Print as JSON");
+  cmd->callback([o] { run_bench(*o); });
+}
+const saltation::app::CommandRegistration reg{"bench", register_bench};
+}  // namespace
