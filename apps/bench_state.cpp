@@ -1,5 +1,8 @@
 #include "bench_state.hpp"
 
+#include <time.h>
+
+#include <algorithm>
 #include <chrono>
 
 #include "integrate/dem_step.hpp"
@@ -24,6 +27,14 @@ void set_bench_law(BenchSetup& setup, BenchParams params, double mean_grain_mass
   setup.law = contact::make_contact_law(p, setup.time_step, mean_grain_mass);
 }
 
+namespace {
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+}  // namespace
+
 BenchRun run_bench_copy(const BenchSetup& setup, std::uint64_t steps) {
   core::ParticleState s = setup.state;
   neighbor::VerletList neighbors(setup.skin);
@@ -33,10 +44,17 @@ BenchRun run_bench_copy(const BenchSetup& setup, std::uint64_t steps) {
   integrate::compute_dem_forces(s, neighbors, in, out.stats);
   const std::uint64_t rebuilds0 = neighbors.rebuild_count();
   out.stats = contact::ContactStats{};
+  double pair_sum = 0.0;
+  const double c0 = thread_cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();
-  for (std::uint64_t i = 0; i < steps; ++i) integrate::step_dem(s, neighbors, in, out.stats);
+  for (std::uint64_t i = 0; i < steps; ++i) {
+    integrate::step_dem(s, neighbors, in, out.stats);
+    pair_sum += static_cast<double>(neighbors.pairs().size());
+  }
   const auto t1 = std::chrono::steady_clock::now();
+  out.cpu_seconds = thread_cpu_seconds() - c0;
   out.seconds = std::chrono::duration<double>(t1 - t0).count();
+  out.mean_pairs = pair_sum / static_cast<double>(std::max<std::uint64_t>(steps, 1));
   out.steps = steps;
   out.rebuilds = neighbors.rebuild_count() - rebuilds0;
   out.kinetic_energy = 0.5 * s.velocity.colwise().squaredNorm().dot(s.mass.transpose());

@@ -33,6 +33,10 @@ struct BenchSetup {
 
 struct BenchRun {
   double seconds = 0.0;              ///< wall time of the step loop [s]
+  /// CPU time of the thread running the loop [s]: on a shared machine wall time also counts
+  /// the time other processes held the core, CPU time does not.
+  double cpu_seconds = 0.0;
+  double mean_pairs = 0.0;           ///< candidate pairs in the Verlet list, mean over steps
   std::uint64_t steps = 0;
   std::uint64_t rebuilds = 0;
   contact::ContactStats stats;

@@ -120,6 +120,7 @@ void run_bench(const BenchOptions& o) {
   const double steps = static_cast<double>(o.steps);
   const double rate_one = n * steps / one.seconds;
   const double rate_all = static_cast<double>(o.threads) * n * steps / slowest;
+  const double rate_one_cpu = n * steps / one.cpu_seconds;
   const double contacts_per_step = static_cast<double>(one.stats.contacts) / steps;
   const char* note = "all cores = one independent copy of the state per thread, run concurrently "
                      "(how ensembles use cores); rate = threads * grains * steps / slowest thread";
@@ -137,6 +138,9 @@ void run_bench(const BenchOptions& o) {
                      {"particle_steps_per_s_all_cores", rate_all},
                      {"particle_steps_per_s_per_core_all_cores", rate_all / o.threads},
                      {"seconds_one_thread", one.seconds},
+                     {"cpu_seconds_one_thread", one.cpu_seconds},
+                     {"particle_steps_per_cpu_s_one_thread", rate_one_cpu},
+                     {"candidate_pairs_per_step", one.mean_pairs},
                      {"neighbor_rebuilds", one.rebuilds},
                      {"contacts_per_step", contacts_per_step},
                      {"wall_contacts_per_step", static_cast<double>(one.stats.wall_contacts) / steps},
@@ -152,9 +156,11 @@ void run_bench(const BenchOptions& o) {
   fmt::print("law: k = {} N/m, dashpot {}, damping {}, dt = {:.4g} s, skin = {:.3g} m; {} steps\n",
              setup.law.stiffness, contact::to_string(setup.law.dashpot_direction),
              contact::to_string(setup.law.damping_scheme), setup.time_step, setup.skin, o.steps);
-  fmt::print("one thread:  {:.4g} particle-steps/s ({:.3f} s; {} neighbour rebuilds, {:.1f} "
-             "contacts/step, max overlap {:.3g} d)\n",
-             rate_one, one.seconds, one.rebuilds, contacts_per_step, one.stats.max_overlap_ratio);
+  fmt::print("one thread:  {:.4g} particle-steps/s ({:.3f} s wall; per CPU-second of the thread "
+             "{:.4g})\n", rate_one, one.seconds, rate_one_cpu);
+  fmt::print("work:        {} neighbour rebuilds, {:.1f} candidate pairs and {:.1f} contacts per step, "
+             "max overlap {:.3g} d\n",
+             one.rebuilds, one.mean_pairs, contacts_per_step, one.stats.max_overlap_ratio);
   fmt::print("all cores:   {:.4g} particle-steps/s with {} threads ({:.4g} per core){}\n", rate_all,
              o.threads, rate_all / o.threads, identical ? "" : "  WARNING: copies differ");
   fmt::print("({})\n", note);

@@ -15,67 +15,86 @@ inline double damping_of(double coefficient, double mass) {
   return damping_for_mass(Scheme, coefficient, mass);
 }
 
+// Pairs are processed in blocks: a first pass finds the candidates that touch and stores
+// their separations (branch-free compaction: whether a candidate touches is close to a coin
+// flip, and a mispredicted branch per candidate cost more than the arithmetic), a second
+// pass evaluates the law on those only. The blocks live on the stack: nothing is allocated.
+constexpr std::size_t kBlock = 256;
+
 template <DampingScheme Scheme, DashpotDirection Direction, AttractiveForce Attractive>
 void pair_loop(const core::ParticleState& state, const Eigen::Matrix3Xd& vel,
                const neighbor::PairList& pairs, const core::PeriodicBox& box,
                const ContactLaw& law, Eigen::Matrix3Xd& force, ContactStats& stats) {
-  const double* x = state.position.data();
-  const double* v = vel.data();
-  const double* rad = state.radius.data();
-  const double* mass = state.mass.data();
-  double* f = force.data();
-  const std::uint32_t* first = pairs.first.data();
-  const std::uint32_t* second = pairs.second.data();
+  const double* __restrict x = state.position.data();
+  const double* __restrict v = vel.data();
+  const double* __restrict rad = state.radius.data();
+  const double* __restrict mass = state.mass.data();
+  double* __restrict f = force.data();
+  const std::uint32_t* __restrict first = pairs.first.data();
+  const std::uint32_t* __restrict second = pairs.second.data();
   const std::size_t n_pairs = pairs.size();
   const double lx = box.length_x, ly = box.length_y;
   const double k = law.stiffness, c = law.pair_damping_coefficient;
   double max_ratio = stats.max_overlap_ratio;
   std::uint64_t deep = 0, contacts = 0, coincident = 0;
-  for (std::size_t p = 0; p < n_pairs; ++p) {
-    const std::size_t i = first[p], j = second[p];
-    const double dx = core::PeriodicBox::minimum_image_1d(x[3 * i] - x[3 * j], lx);
-    const double dy = core::PeriodicBox::minimum_image_1d(x[3 * i + 1] - x[3 * j + 1], ly);
-    const double dz = x[3 * i + 2] - x[3 * j + 2];
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    const double rsum = rad[i] + rad[j];
-    if (r2 >= rsum * rsum) continue;
-    if (r2 == 0.0) {
-      ++coincident;
-      continue;
+  std::uint32_t hit[kBlock];
+  double sep[kBlock][4];  // dx, dy, dz, r^2 of the touching candidates
+  for (std::size_t start = 0; start < n_pairs; start += kBlock) {
+    const std::size_t end = std::min(n_pairs, start + kBlock);
+    std::size_t n_hit = 0;
+    for (std::size_t p = start; p < end; ++p) {
+      const std::size_t i = first[p], j = second[p];
+      const double dx = core::PeriodicBox::minimum_image_1d(x[3 * i] - x[3 * j], lx);
+      const double dy = core::PeriodicBox::minimum_image_1d(x[3 * i + 1] - x[3 * j + 1], ly);
+      const double dz = x[3 * i + 2] - x[3 * j + 2];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      const double rsum = rad[i] + rad[j];
+      hit[n_hit] = static_cast<std::uint32_t>(p);
+      sep[n_hit][0] = dx;
+      sep[n_hit][1] = dy;
+      sep[n_hit][2] = dz;
+      sep[n_hit][3] = r2;
+      // Zero distance has no normal: not a contact (counted below as coincident).
+      n_hit += static_cast<std::size_t>((r2 < rsum * rsum) & (r2 > 0.0));
+      coincident += static_cast<std::uint64_t>(r2 == 0.0);
     }
-    const double r = std::sqrt(r2);
-    const double inv_r = 1.0 / r;
-    const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;
-    const double delta = rsum - r;
-    const double mi = mass[i], mj = mass[j];
-    const double gamma = damping_of<Scheme>(c, mi * mj / (mi + mj));
-    const double vx = v[3 * i] - v[3 * j], vy = v[3 * i + 1] - v[3 * j + 1],
-                 vz = v[3 * i + 2] - v[3 * j + 2];
-    const double vn = vx * nx + vy * ny + vz * nz;
-    double fn = k * delta - gamma * vn;
-    if constexpr (Attractive == AttractiveForce::Clipped) fn = std::max(fn, 0.0);
-    double fx, fy, fz;
-    if constexpr (Direction == DashpotDirection::FullVelocity) {
-      // f_n n - gamma (v - v_n n) = (f_n + gamma v_n) n - gamma v
-      const double a = fn + gamma * vn;
-      fx = a * nx - gamma * vx;
-      fy = a * ny - gamma * vy;
-      fz = a * nz - gamma * vz;
-    } else {
-      fx = fn * nx;
-      fy = fn * ny;
-      fz = fn * nz;
+    for (std::size_t h = 0; h < n_hit; ++h) {
+      const std::size_t p = hit[h];
+      const std::size_t i = first[p], j = second[p];
+      const double r = std::sqrt(sep[h][3]);
+      const double inv_r = 1.0 / r;
+      const double nx = sep[h][0] * inv_r, ny = sep[h][1] * inv_r, nz = sep[h][2] * inv_r;
+      const double delta = rad[i] + rad[j] - r;
+      const double mi = mass[i], mj = mass[j];
+      const double gamma = damping_of<Scheme>(c, mi * mj / (mi + mj));
+      const double vx = v[3 * i] - v[3 * j], vy = v[3 * i + 1] - v[3 * j + 1],
+                   vz = v[3 * i + 2] - v[3 * j + 2];
+      const double vn = vx * nx + vy * ny + vz * nz;
+      double fn = k * delta - gamma * vn;
+      if constexpr (Attractive == AttractiveForce::Clipped) fn = std::max(fn, 0.0);
+      double fx, fy, fz;
+      if constexpr (Direction == DashpotDirection::FullVelocity) {
+        // f_n n - gamma (v - v_n n) = (f_n + gamma v_n) n - gamma v
+        const double a = fn + gamma * vn;
+        fx = a * nx - gamma * vx;
+        fy = a * ny - gamma * vy;
+        fz = a * nz - gamma * vz;
+      } else {
+        fx = fn * nx;
+        fy = fn * ny;
+        fz = fn * nz;
+      }
+      f[3 * i] += fx;
+      f[3 * i + 1] += fy;
+      f[3 * i + 2] += fz;
+      f[3 * j] -= fx;
+      f[3 * j + 1] -= fy;
+      f[3 * j + 2] -= fz;
+      const double dmin = 2.0 * std::min(rad[i], rad[j]);
+      max_ratio = std::max(max_ratio, delta / dmin);
+      deep += static_cast<std::uint64_t>(delta > dmin);
     }
-    f[3 * i] += fx;
-    f[3 * i + 1] += fy;
-    f[3 * i + 2] += fz;
-    f[3 * j] -= fx;
-    f[3 * j + 1] -= fy;
-    f[3 * j + 2] -= fz;
-    ++contacts;
-    const double dmin = 2.0 * std::min(rad[i], rad[j]);
-    max_ratio = std::max(max_ratio, delta / dmin);
-    deep += (delta > dmin) ? 1 : 0;
+    contacts += n_hit;
   }
   stats.max_overlap_ratio = max_ratio;
   stats.deep_overlaps += deep;

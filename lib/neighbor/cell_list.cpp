@@ -81,6 +81,30 @@ std::uint32_t CellList::occupancy(int ix, int iy, int iz) const {
   return cell_start_[c + 1] - cell_start_[c];
 }
 
+namespace {
+
+// Pairs of grain i with every grain in cells [begin, end) of the sorted array, passing `keep`.
+template <class Keep>
+void scan_cell(std::uint32_t i, const std::uint32_t* begin, const std::uint32_t* end,
+               const double* x, const double* r, double lx, double ly, double skin, Keep keep,
+               PairList& out) {
+  const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2], ri = r[i] + skin;
+  for (const std::uint32_t* it = begin; it != end; ++it) {
+    const std::uint32_t j = *it;
+    if (!keep(j)) continue;
+    const double sx = core::PeriodicBox::minimum_image_1d(xi - x[3 * j], lx);
+    const double sy = core::PeriodicBox::minimum_image_1d(yi - x[3 * j + 1], ly);
+    const double sz = zi - x[3 * j + 2];
+    const double cut = ri + r[j];
+    if (sx * sx + sy * sy + sz * sz < cut * cut) {
+      out.first.push_back(std::min(i, j));
+      out.second.push_back(std::max(i, j));
+    }
+  }
+}
+
+}  // namespace
+
 void CellList::find_pairs(const Eigen::Matrix3Xd& position, const Eigen::VectorXd& radius,
                           const core::PeriodicBox& box, double skin, PairList& out) const {
   out.clear();
@@ -90,33 +114,55 @@ void CellList::find_pairs(const Eigen::Matrix3Xd& position, const Eigen::VectorX
                                 " positions but the cells hold " + std::to_string(cell_of_.size()) +
                                 " grains; rebuild first");
   const double lx = box.length_x, ly = box.length_y;
+  const double* x = position.data();
+  const double* r = radius.data();
+  const std::uint32_t* sorted = sorted_.data();
+  auto any = [](std::uint32_t) { return true; };
+  if (nx_ >= 3 && ny_ >= 3) {
+    // Half stencil: each cell with itself (k < l) and with the 13 cells "after" it, so
+    // every unordered pair of cells is visited once. Needs three distinct cells across x
+    // and y, or +1 and -1 would be the same cell.
+    static constexpr int forward[13][3] = {{1, 0, 0},  {-1, 1, 0}, {0, 1, 0},  {1, 1, 0},
+                                           {-1, -1, 1}, {0, -1, 1}, {1, -1, 1}, {-1, 0, 1},
+                                           {0, 0, 1},  {1, 0, 1},  {-1, 1, 1}, {0, 1, 1},
+                                           {1, 1, 1}};
+    for (int iz = 0; iz < nz_; ++iz)
+      for (int iy = 0; iy < ny_; ++iy)
+        for (int ix = 0; ix < nx_; ++ix) {
+          const auto c = static_cast<std::size_t>(cell_index(ix, iy, iz));
+          const std::uint32_t b = cell_start_[c], e = cell_start_[c + 1];
+          if (b == e) continue;
+          for (std::uint32_t k = b; k < e; ++k) {
+            const std::uint32_t i = sorted[k];
+            scan_cell(i, sorted + k + 1, sorted + e, x, r, lx, ly, skin, any, out);
+            for (const auto& o : forward) {
+              const int jz = iz + o[2];
+              if (jz >= nz_) continue;  // open in z: no images
+              const int jx = (ix + o[0] + nx_) % nx_, jy = (iy + o[1] + ny_) % ny_;
+              const auto cj = static_cast<std::size_t>(cell_index(jx, jy, jz));
+              scan_cell(i, sorted + cell_start_[cj], sorted + cell_start_[cj + 1], x, r, lx, ly,
+                        skin, any, out);
+            }
+          }
+        }
+    return;
+  }
+  // Narrow box: full stencil over the distinct neighbour cells, keeping j > i.
   for (std::size_t i = 0; i < n; ++i) {
     const auto ci = static_cast<int>(cell_of_[i]);
     const int ix = ci % nx_, iy = (ci / nx_) % ny_, iz = ci / (nx_ * ny_);
-    const auto ei = static_cast<Eigen::Index>(i);
-    const double xi = position(0, ei), yi = position(1, ei), zi = position(2, ei);
-    const double ri = radius[ei] + skin;
+    const auto gi = static_cast<std::uint32_t>(i);
+    auto after_i = [gi](std::uint32_t j) { return j > gi; };
     for (int dz = -1; dz <= 1; ++dz) {
       const int jz = iz + dz;
-      if (jz < 0 || jz >= nz_) continue;  // open in z: no images
+      if (jz < 0 || jz >= nz_) continue;
       for (int dy : dy_offsets_) {
         const int jy = (iy + dy + ny_) % ny_;
         for (int dx : dx_offsets_) {
           const int jx = (ix + dx + nx_) % nx_;
           const auto c = static_cast<std::size_t>(cell_index(jx, jy, jz));
-          for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-            const std::uint32_t j = sorted_[k];
-            if (j <= i) continue;
-            const auto ej = static_cast<Eigen::Index>(j);
-            const double sx = core::PeriodicBox::minimum_image_1d(xi - position(0, ej), lx);
-            const double sy = core::PeriodicBox::minimum_image_1d(yi - position(1, ej), ly);
-            const double sz = zi - position(2, ej);
-            const double cut = ri + radius[ej];
-            if (sx * sx + sy * sy + sz * sz < cut * cut) {
-              out.first.push_back(static_cast<std::uint32_t>(i));
-              out.second.push_back(j);
-            }
-          }
+          scan_cell(gi, sorted + cell_start_[c], sorted + cell_start_[c + 1], x, r, lx, ly, skin,
+                    after_i, out);
         }
       }
     }

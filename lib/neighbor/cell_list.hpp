@@ -25,8 +25,8 @@ class CellList {
   /// min_cell_size >= 2 max(radius) + skin from the same positions, which must be wrapped
   /// into the primary cell in x and y (the minimum image assumes separations within one
   /// period). With a box narrower than twice the cut-off a pair is reported once, at its
-  /// minimum image, and contacts through other images are not seen. Pairs are ordered by
-  /// i, then by cell, then by j's order in its cell.
+  /// minimum image, and contacts through other images are not seen. Pairs come in cell
+  /// order (good locality for the force loop), each with first < second.
   void find_pairs(const Eigen::Matrix3Xd& position, const Eigen::VectorXd& radius,
                   const core::PeriodicBox& box, double skin, PairList& out) const;
 
