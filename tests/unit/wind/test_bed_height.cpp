@@ -70,22 +70,30 @@ TEST(BedHeight, LatticeWithAFewGrainsAboveIt) {
 TEST(BedHeight, RandomPackingOfKnownThickness) {
   // Centres uniform in z in [0, T]: in expectation phi(T) = phi_b / 2 exactly (every sphere
   // within r of T has half its volume below), so h = T up to noise.
-  const core::PeriodicBox box{60 * d, 60 * d, 100 * d};
+  const core::PeriodicBox box{100 * d, 100 * d, 100 * d};
   const double thickness = 8 * d;
   core::Rng rng(4242);
   core::ParticleState s;
   const int n = static_cast<int>(0.55 * box.footprint() * thickness / (core::pi / 6 * d * d * d));
-  for (int k = 0; k < n; ++k)
-    s.add_grain({core::uniform(rng, 0, box.length_x), core::uniform(rng, 0, box.length_y),
-                 core::uniform(rng, 0, thickness)}, d * core::uniform(rng, 0.9, 1.1), kGrainDensity);
+  s.resize(static_cast<std::size_t>(n));  // add_grain would reallocate 3e4 times
+  for (Eigen::Index k = 0; k < n; ++k) {
+    s.position.col(k) = Eigen::Vector3d(core::uniform(rng, 0, box.length_x), core::uniform(rng, 0, box.length_y),
+                                        core::uniform(rng, 0, thickness));
+    s.radius[k] = 0.5 * d * core::uniform(rng, 0.9, 1.1);
+  }
+  s.set_masses_from_density(kGrainDensity);
+  double volume = 0.0;  // the bulk value is the total volume over A T, not 0.55 (E[d^3] > d^3)
+  for (Eigen::Index k = 0; k < n; ++k) volume += 4.0 / 3.0 * core::pi * std::pow(s.radius[k], 3);
+  const double phi_ref = volume / (box.footprint() * thickness);
   BedHeight bed(BedHeightParams{}, box);
   const auto& phi = bed.solid_fraction(s);
-  std::printf("random packing: %d grains, phi_b = %.4f (mean density 0.55), h = %.4f d (T = 8 d)\n", n,
-              phi.bulk, bed.solid_fraction_height() / d);
-  // phi_b is the largest one-d window average, biased up by the noise of ~1e4 grains per
-  // window (1 %), and a 1 % error in the threshold moves h by ~0.01 phi_b/phi' ~ 0.01 d.
+  std::printf("random packing: %d grains, phi_b = %.4f (volume / A T = %.4f), h = %.4f d (T = 8 d)\n", n,
+              phi.bulk, phi_ref, bed.solid_fraction_height() / d);
+  // phi_b is the largest one-d window average: ~1e4 grains per window give 1 % noise, and
+  // the maximum over 8 windows is biased up by ~1.5 of that; a 2 % error in the threshold
+  // moves h by 0.02 phi_b / phi'(T) = 0.02 (2 d/3) ~ 0.013 d.
   constexpr double kNoise = 0.03;
-  EXPECT_NEAR(phi.bulk / 0.55, 1.0, kNoise);
+  EXPECT_NEAR(phi.bulk / phi_ref, 1.0, kNoise);
   EXPECT_NEAR(bed.solid_fraction_height() / d, thickness / d, kNoise);
 }
 
