@@ -62,11 +62,13 @@ void pair_loop(const core::ParticleState& state, const Eigen::Matrix3Xd& vel,
       const std::size_t p = hit[h];
       const std::size_t i = first[p], j = second[p];
       const double r = std::sqrt(sep[h][3]);
-      const double inv_r = 1.0 / r;
+      const double mi = mass[i], mj = mass[j], msum = mi + mj;
+      // One division for both 1/r and 1/(m_i + m_j): divisions dominate this loop.
+      const double q = 1.0 / (r * msum);
+      const double inv_r = q * msum;
       const double nx = sep[h][0] * inv_r, ny = sep[h][1] * inv_r, nz = sep[h][2] * inv_r;
       const double delta = rad[i] + rad[j] - r;
-      const double mi = mass[i], mj = mass[j];
-      const double gamma = damping_of<Scheme>(c, mi * mj / (mi + mj));
+      const double gamma = damping_of<Scheme>(c, mi * mj * (q * r));
       const double vx = v[3 * i] - v[3 * j], vy = v[3 * i + 1] - v[3 * j + 1],
                    vz = v[3 * i + 2] - v[3 * j + 2];
       const double vn = vx * nx + vy * ny + vz * nz;
@@ -91,7 +93,8 @@ void pair_loop(const core::ParticleState& state, const Eigen::Matrix3Xd& vel,
       f[3 * j + 1] -= fy;
       f[3 * j + 2] -= fz;
       const double dmin = 2.0 * std::min(rad[i], rad[j]);
-      max_ratio = std::max(max_ratio, delta / dmin);
+      // Divide only when the maximum may change (rarely, once it has settled).
+      if (delta > max_ratio * dmin) max_ratio = std::max(max_ratio, delta / dmin);
       deep += static_cast<std::uint64_t>(delta > dmin);
     }
     contacts += n_hit;
