@@ -4,12 +4,14 @@
 #include <cstdio>
 #include <exception>
 
+#include "app_support.hpp"
 #include "command_registry.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"saltation: grain-by-grain simulation of wind-blown sand and its saturation"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(SALTATION_VERSION) + " (" SALTATION_GIT_COMMIT ")");
+  saltation::app::set_command_line(argc, argv);
   saltation::app::add_registered_commands(app);
   try {
     app.parse(argc, argv);

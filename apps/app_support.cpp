@@ -1,0 +1,71 @@
+#include "app_support.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fmt/core.h>
+
+#include "config_file.hpp"
+
+namespace saltation::app {
+namespace {
+std::string g_command_line;
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_stop_signal(int signal) {
+  g_stop.store(true);
+  std::signal(signal, SIG_DFL);  // a second Ctrl-C ends the program at once
+}
+
+double wall_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+void set_command_line(int argc, char** argv) {
+  g_command_line.clear();
+  for (int i = 0; i < argc; ++i) g_command_line += (i ? " " : "") + std::string(argv[i]);
+}
+
+sim::Provenance make_provenance(const sim::SimulationConfig& config) {
+  return sim::Provenance{.config_toml = to_toml(config, false),
+                         .version = SALTATION_VERSION,
+                         .git_commit = SALTATION_GIT_COMMIT,
+                         .compiler = SALTATION_COMPILER,
+                         .build_type = SALTATION_BUILD_TYPE,
+                         .compile_flags = SALTATION_COMPILE_FLAGS,
+                         .command_line = g_command_line,
+                         .start_time = sim::utc_now(),
+                         .end_time = ""};
+}
+
+const std::atomic<bool>& install_stop_handlers() {
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  return g_stop;
+}
+
+ProgressPrinter::ProgressPrinter(std::string label, double log_interval_seconds)
+    : label_(std::move(label)), terminal_(isatty(STDERR_FILENO) != 0), log_interval_(log_interval_seconds) {}
+
+void ProgressPrinter::update(double fraction_done, const std::string& text) {
+  if (terminal_) {
+    std::fprintf(stderr, "\r\033[K%s %5.1f%%  %s", label_.c_str(), 100.0 * fraction_done, text.c_str());
+    std::fflush(stderr);
+    return;
+  }
+  const double now = wall_seconds();
+  if (now - last_log_ < log_interval_) return;
+  last_log_ = now;
+  std::fprintf(stderr, "[%s] %s %5.1f%%  %s\n", sim::utc_now().c_str(), label_.c_str(),
+               100.0 * fraction_done, text.c_str());
+}
+
+void ProgressPrinter::finish(const std::string& text) {
+  if (terminal_) std::fprintf(stderr, "\r\033[K");
+  std::fprintf(stderr, "%s: %s\n", label_.c_str(), text.c_str());
+}
+
+}  // namespace saltation::app

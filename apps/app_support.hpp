@@ -1,0 +1,37 @@
+#pragma once
+// What several commands share: provenance of this build, Ctrl-C / SIGTERM handling, and
+// progress lines (a live line on a terminal, plain periodic log lines otherwise).
+#include <atomic>
+#include <string>
+
+#include "sim/config.hpp"
+#include "sim/run_files.hpp"
+
+namespace saltation::app {
+
+/// Remembers the command line for provenance (called once by main).
+void set_command_line(int argc, char** argv);
+
+/// Provenance of a run with this configuration, started now.
+[[nodiscard]] sim::Provenance make_provenance(const sim::SimulationConfig& config);
+
+/// Installs SIGINT/SIGTERM handlers that set the returned flag (the run then checkpoints
+/// at its next sample and exits cleanly). A second signal kills the process as usual.
+[[nodiscard]] const std::atomic<bool>& install_stop_handlers();
+
+/// Prints progress to stderr: rewrites one line on a terminal, else a line every
+/// `log_interval` seconds.
+class ProgressPrinter {
+ public:
+  explicit ProgressPrinter(std::string label, double log_interval_seconds = 30.0);
+  void update(double fraction_done, const std::string& text);
+  void finish(const std::string& text);
+
+ private:
+  std::string label_;
+  bool terminal_;
+  double log_interval_;
+  double last_log_ = -1e300;
+};
+
+}  // namespace saltation::app

@@ -1,0 +1,66 @@
+// `saltation run config.toml --bed bed.h5`: one sample at one shear velocity (model.md §7).
+#include <fmt/core.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+#include "app_support.hpp"
+#include "command_registry.hpp"
+#include "config_file.hpp"
+#include "sim/run.hpp"
+
+namespace {
+struct RunArgs {
+  std::string config;
+  std::string bed = "bed.h5";
+  std::string out = "run.h5";
+  std::vector<std::string> overrides;
+  bool resume = false;
+  bool json = false;
+};
+
+void register_run(CLI::App& parent) {
+  auto* cmd = parent.add_subcommand("run", "Run one saltation sample from a saved bed");
+  auto args = std::make_shared<RunArgs>();
+  cmd->add_option("config", args->config, "Configuration (TOML); omit for the defaults");
+  cmd->add_option("--bed", args->bed, "Bed file from prepare-bed")->capture_default_str();
+  cmd->add_option("-o,--out", args->out, "Run output (HDF5)")->capture_default_str();
+  cmd->add_option("--set", args->overrides, "Override a key, e.g. --set wind.shear_velocity=0.8");
+  cmd->add_flag("--resume", args->resume, "Continue from the checkpoint beside the output, if any");
+  cmd->add_flag("--json", args->json, "Print the result as JSON");
+  cmd->callback([args] {
+    using namespace saltation;
+    const sim::SimulationConfig config = args->config.empty()
+                                             ? app::parse_config("", "defaults", args->overrides)
+                                             : app::load_config(args->config, args->overrides);
+    const sim::PreparedBed bed = sim::load_bed(args->bed);
+    sim::RunOptions options;
+    options.output = args->out;
+    options.resume = args->resume;
+    options.stop_requested = &app::install_stop_handlers();
+    options.provenance = app::make_provenance(config);
+    app::ProgressPrinter progress("run");
+    options.progress = [&](const sim::RunProgress& p) {
+      progress.update(p.time / p.end_time,
+                      fmt::format("t = {:.3f}/{:.3f} s  {:.0f} steps/s  {:.0f} s left  ({} grains)",
+                                  p.time, p.end_time, p.steps_per_second, p.seconds_left, p.grains));
+    };
+    const auto start = std::chrono::steady_clock::now();
+    const sim::RunOutcome outcome = sim::run_sample(config, bed, options);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (outcome == sim::RunOutcome::Interrupted) {
+      progress.finish(fmt::format("interrupted; checkpoint {} (continue with --resume)",
+                                  sim::checkpoint_path(options).string()));
+      std::exit(130);
+    }
+    progress.finish(fmt::format("wrote {} in {:.1f} s", args->out, wall));
+    if (args->json) {
+      nlohmann::json j{{"output", args->out}, {"wall_time_s", wall}};
+      fmt::print("{}\n", j.dump(2));
+    } else {
+      fmt::print("run: wrote {} ({:.1f} s wall)\n", args->out, wall);
+    }
+  });
+}
+const saltation::app::CommandRegistration reg{"run", register_run};
+}  // namespace
