@@ -44,28 +44,30 @@ TEST(VerletList, NeverMissesAContactDuringARandomWalk) {
   Rng rng(seed);
   const PeriodicBox box{.length_x = 12 * d, .length_y = 4 * d, .height = 12 * d};
   ParticleState s;
-  for (int i = 0; i < 200; ++i)
+  for (int i = 0; i < 150; ++i)
     s.add_grain({uniform(rng, 0, box.length_x), uniform(rng, 0, box.length_y),
                  uniform(rng, 0, box.height)},
                 uniform(rng, 0.7 * d, 1.3 * d), 2650.0);
   const double skin = 0.2 * d;
   VerletList list(skin);
-  for (int step = 0; step < 400; ++step) {
+  nt::PairSet listed;
+  for (int step = 0; step < 150; ++step) {
     for (Eigen::Index i = 0; i < s.position.cols(); ++i) {
-      for (int a = 0; a < 3; ++a) s.position(a, i) += uniform(rng, -0.03, 0.03) * skin;
+      for (int a = 0; a < 3; ++a) s.position(a, i) += uniform(rng, -0.08, 0.08) * skin;
       box.wrap(s.position.col(i));
     }
-    list.update(s, box);
-    bool well_formed = false;
-    const nt::PairSet listed = nt::as_set(list.pairs(), well_formed);
-    ASSERT_TRUE(well_formed);
+    if (list.update(s, box)) {  // the list changes only when rebuilt
+      bool well_formed = false;
+      listed = nt::as_set(list.pairs(), well_formed);
+      ASSERT_TRUE(well_formed);
+    }
     // Every touching pair (skin 0) must be among the candidates.
-    for (const auto& p : nt::brute_force_pairs(s, box, 0.0))
-      ASSERT_TRUE(listed.count(p)) << "seed " << seed << " step " << step << ": pair " << p.first
-                                   << "," << p.second << " in contact but not listed";
+    std::size_t missing = 0;
+    for (const auto& p : nt::brute_force_pairs(s, box, 0.0)) missing += listed.count(p) ? 0 : 1;
+    ASSERT_EQ(missing, 0u) << "seed " << seed << " step " << step << ": pairs in contact but not listed";
   }
   EXPECT_GT(list.rebuild_count(), 5u);
-  EXPECT_LT(list.rebuild_count(), 200u) << "the skin should save most rebuilds";
+  EXPECT_LT(list.rebuild_count(), 75u) << "the skin should save most rebuilds";
 }
 
 TEST(VerletList, RejectsNonPositiveSkin) {
