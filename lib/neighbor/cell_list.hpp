@@ -31,6 +31,12 @@ class CellList {
                   const core::PeriodicBox& box, double skin, PairList& out) const;
 
   [[nodiscard]] std::array<int, 3> cell_counts() const { return {nx_, ny_, nz_}; }
+
+  /// Calls visit(j) for every grain j binned (at build time) in the cell that contains the
+  /// point p (wrapped in x, y; clamped in z like the binning) or in an adjacent cell: every
+  /// grain whose binned position is closer to p than the cell size is visited.
+  template <class Visit>
+  void for_each_near(const Eigen::Vector3d& p, const core::PeriodicBox& box, Visit&& visit) const;
   /// Number of grains in cell (ix, iy, iz).
   [[nodiscard]] std::uint32_t occupancy(int ix, int iy, int iz) const;
 
@@ -47,5 +53,30 @@ class CellList {
   // +1 are the same cell, and visiting it twice would report a pair twice).
   std::vector<int> dx_offsets_, dy_offsets_;
 };
+
+template <class Visit>
+void CellList::for_each_near(const Eigen::Vector3d& p, const core::PeriodicBox& box,
+                             Visit&& visit) const {
+  auto clamp = [](double c, int n) {
+    if (!(c >= 0.0)) return 0;
+    if (c >= static_cast<double>(n)) return n - 1;
+    return static_cast<int>(c);
+  };
+  const int ix = clamp(core::PeriodicBox::wrap_1d(p.x(), box.length_x) * inv_wx_, nx_);
+  const int iy = clamp(core::PeriodicBox::wrap_1d(p.y(), box.length_y) * inv_wy_, ny_);
+  const int iz = clamp(p.z() * inv_wz_, nz_);
+  for (int dz = -1; dz <= 1; ++dz) {
+    const int cz = iz + dz;
+    if (cz < 0 || cz >= nz_) continue;
+    for (const int dy : dy_offsets_) {
+      const int cy = (iy + dy + ny_) % ny_;
+      for (const int dx : dx_offsets_) {
+        const int cx = (ix + dx + nx_) % nx_;
+        const auto c = static_cast<std::size_t>(cell_index(cx, cy, cz));
+        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) visit(sorted_[k]);
+      }
+    }
+  }
+}
 
 }  // namespace saltation::neighbor

@@ -27,8 +27,8 @@ double time_step_of(const SimulationConfig& config) {
 }
 
 namespace {
-// Neighbour skin: large enough that the list is rebuilt rarely in the bed, small enough
-// that the candidate list stays short. A fifth of a diameter is LAMMPS's usual choice.
+// Neighbour skin: large enough that the list is rebuilt rarely in the creeping bed, small
+// enough that the candidate list stays short (a fifth of a diameter, as LAMMPS's bench).
 constexpr double kSkinDiameters = 0.2;
 
 wind::BedHeightParams bed_height_params(const SimulationConfig& config) {
@@ -86,6 +86,9 @@ Simulation::Simulation(const SimulationConfig& config, core::ParticleState state
   bed_height_ = resume.bed_height;
   next_bed_height_step_ = resume.next_bed_height_step;
   wind_.restore_state(resume.wind_state);
+  // The neighbour list as the saved run had it, so that its pairs come in the same order.
+  if (resume.neighbor_reference.cols() == state_.position.cols())
+    neighbors_.rebuild_from(resume.neighbor_reference, state_, box_);
 }
 
 // The step of model.md §3 in kick–drift–kick form: the half-step velocity v + Δt a/2 is
@@ -105,36 +108,12 @@ void Simulation::step() {
   check_sanity();
 }
 
-// Sorting the candidate pairs (each as (min, max)) makes the order in which contact
-// forces are summed independent of when the list was last rebuilt: pairs out of contact
-// add nothing, so the forces depend only on the state. A resumed run, which rebuilds at
-// other steps than an uninterrupted one, is then bit-identical to it.
-void Simulation::canonicalise_pairs() {
-  const auto& raw = neighbors_.pairs();
-  keys_.resize(raw.size());
-  for (std::size_t p = 0; p < raw.size(); ++p) {
-    const std::uint64_t a = std::min(raw.first[p], raw.second[p]);
-    const std::uint64_t b = std::max(raw.first[p], raw.second[p]);
-    keys_[p] = (a << 32) | b;
-  }
-  std::sort(keys_.begin(), keys_.end());
-  pairs_.first.resize(keys_.size());
-  pairs_.second.resize(keys_.size());
-  for (std::size_t p = 0; p < keys_.size(); ++p) {
-    pairs_.first[p] = static_cast<std::uint32_t>(keys_[p] >> 32);
-    pairs_.second[p] = static_cast<std::uint32_t>(keys_[p] & 0xFFFFFFFFu);
-  }
-}
-
 void Simulation::compute_forces() {
-  if (neighbors_.update(state_, box_)) {
-    ++diagnostics_.neighbor_rebuilds;
-    canonicalise_pairs();
-  }
+  if (neighbors_.update(state_, box_)) ++diagnostics_.neighbor_rebuilds;
   state_.force.setZero();
   state_.force.row(2) = -config_.grains.gravity * state_.mass.transpose();
   contact::ContactStats stats;
-  contact::accumulate_contact_forces(state_, state_.velocity, pairs_, box_, law_,
+  contact::accumulate_contact_forces(state_, state_.velocity, neighbors_.pairs(), box_, law_,
                                      state_.force, stats);
   contact::accumulate_wall_forces(state_, state_.velocity, box_, law_, state_.force, stats);
   diagnostics_.max_overlap_ratio = std::max(diagnostics_.max_overlap_ratio, stats.max_overlap_ratio);
@@ -231,7 +210,8 @@ StepDiagnostics Simulation::take_diagnostics() {
 ResumeState Simulation::resume_state() const {
   return ResumeState{.time = time_, .step = step_, .bed_height = bed_height_,
                      .next_bed_height_step = next_bed_height_step_,
-                     .wind_state = wind_.save_state()};
+                     .wind_state = wind_.save_state(),
+                     .neighbor_reference = neighbors_.reference_positions()};
 }
 
 }  // namespace saltation::sim

@@ -8,7 +8,7 @@
 #include "contact/contact_law.hpp"
 #include "core/particle_state.hpp"
 #include "core/periodic_box.hpp"
-#include "neighbor/verlet_list.hpp"
+#include "neighbor/mover_aware_list.hpp"
 #include "sim/config.hpp"
 #include "wind/bed_height.hpp"
 #include "wind/coupled_wind.hpp"
@@ -39,6 +39,7 @@ struct ResumeState {
   double bed_height = 0.0;     ///< h used by the dynamics [m]
   std::uint64_t next_bed_height_step = 0;
   std::vector<double> wind_state;  ///< the wind's warm start / relaxation memory
+  Eigen::Matrix3Xd neighbor_reference;  ///< positions of the last neighbour-list build [m]
 };
 
 class Simulation {
@@ -80,7 +81,6 @@ class Simulation {
   Simulation(const SimulationConfig& config, core::ParticleState state, Forcing forcing,
              NoInitialForces);
   void compute_forces();
-  void canonicalise_pairs();
   void update_bed_height();
   [[nodiscard]] double bed_height_by(wind::BedHeightDefinition definition);
   [[nodiscard]] double wind_based_bed_height();
@@ -93,9 +93,7 @@ class Simulation {
   Forcing forcing_;
   double dt_;
   contact::ContactLaw law_;
-  neighbor::VerletList neighbors_;
-  neighbor::PairList pairs_;          // the list's pairs in canonical order
-  std::vector<std::uint64_t> keys_;   // workspace of canonicalise_pairs()
+  neighbor::MoverAwareVerletList neighbors_;
   wind::CoupledWind wind_;
   wind::BedHeight bed_;
   // The Wind definition of h needs a profile computed from z = 0 with drag on all grains;

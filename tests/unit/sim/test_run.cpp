@@ -89,9 +89,6 @@ TEST(Run, ResumedRunIsBitIdenticalToUninterrupted) {
   const auto a = io::H5File::open_read(whole.output);
   const auto b = io::H5File::open_read(part.output);
   for (const auto& name : a.list("/timeseries")) {
-    // The one diagnostic allowed to differ: a restarted run builds its neighbour list
-    // once more at the restart (the physics does not depend on when lists are rebuilt).
-    if (name == "neighbor_rebuilds") continue;
     EXPECT_EQ(a.read_vector("/timeseries/" + name), b.read_vector("/timeseries/" + name)) << name;
   }
   EXPECT_EQ(a.read_matrix("/final_state/position"), b.read_matrix("/final_state/position"));

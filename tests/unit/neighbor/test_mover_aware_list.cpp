@@ -1,0 +1,88 @@
+// MoverAwareVerletList against brute force: after every update, every pair that touches
+// (minimum image) must be in the list, whatever the mix of slow and fast grains.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "core/random.hpp"
+#include "neighbor/mover_aware_list.hpp"
+
+using namespace saltation;
+
+namespace {
+constexpr double kD = 200e-6;
+
+std::set<std::pair<std::uint32_t, std::uint32_t>> touching_pairs(const core::ParticleState& s,
+                                                                 const core::PeriodicBox& box) {
+  std::set<std::pair<std::uint32_t, std::uint32_t>> out;
+  for (std::uint32_t i = 0; i < s.size(); ++i)
+    for (std::uint32_t j = i + 1; j < s.size(); ++j) {
+      const Eigen::Vector3d d = box.minimum_image(s.position.col(i) - s.position.col(j));
+      if (d.norm() < s.radius[i] + s.radius[j]) out.insert({i, j});
+    }
+  return out;
+}
+
+void expect_contains_all_contacts(const neighbor::MoverAwareVerletList& list, const core::ParticleState& s,
+                                  const core::PeriodicBox& box, int step) {
+  std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
+  const auto& p = list.pairs();
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const auto key = std::make_pair(std::min(p.first[k], p.second[k]), std::max(p.first[k], p.second[k]));
+    ASSERT_NE(p.first[k], p.second[k]);
+    ASSERT_TRUE(listed.insert(key).second) << "pair listed twice at step " << step;
+  }
+  for (const auto& c : touching_pairs(s, box))
+    ASSERT_TRUE(listed.count(c)) << "missed contact " << c.first << "-" << c.second << " at step " << step;
+}
+}  // namespace
+
+TEST(MoverAwareVerletList, FindsEveryContactWithSlowAndFastGrains) {
+  const std::uint64_t seed = 2024;
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  core::Rng rng(seed);
+  const core::PeriodicBox box{.length_x = 10 * kD, .length_y = 4 * kD, .height = 60 * kD};
+  core::ParticleState s;
+  // A dense, overlapping "bed" (soft contacts overlap) and grains flying through it.
+  for (int i = 0; i < 160; ++i)
+    s.add_grain(Eigen::Vector3d(core::uniform(rng, 0, box.length_x), core::uniform(rng, 0, box.length_y),
+                                core::uniform(rng, 0.5 * kD, 4 * kD)),
+                kD * core::uniform(rng, 0.7, 1.3), 2650);
+  neighbor::MoverAwareVerletList list(0.2 * kD);
+  std::uint64_t rebuilds = 0;
+  for (int step = 0; step < 400; ++step) {
+    rebuilds += list.update(s, box);
+    expect_contains_all_contacts(list, s, box, step);
+    // Slow creep for all, fast flight for a few (up to 0.4 d per step), also across the
+    // periodic boundaries and down into the bed.
+    for (std::uint32_t i = 0; i < s.size(); ++i) {
+      const double amp = (i % 23 == 0) ? 0.4 * kD : 0.004 * kD;
+      Eigen::Vector3d step_vec(core::uniform(rng, -amp, amp), core::uniform(rng, -amp, amp),
+                               core::uniform(rng, -amp, amp));
+      s.position.col(i) += step_vec;
+      s.position(2, i) = std::clamp(s.position(2, i), 0.3 * kD, 10 * kD);
+      box.wrap(s.position.col(i));
+    }
+  }
+  // The point of the list: fast grains do not force a rebuild every step.
+  EXPECT_LT(rebuilds, 100u);
+}
+
+TEST(MoverAwareVerletList, RebuildFromReferenceReproducesThePairs) {
+  core::Rng rng(7);
+  const core::PeriodicBox box{.length_x = 8 * kD, .length_y = 4 * kD, .height = 40 * kD};
+  core::ParticleState s;
+  for (int i = 0; i < 80; ++i)
+    s.add_grain(Eigen::Vector3d(core::uniform(rng, 0, box.length_x), core::uniform(rng, 0, box.length_y),
+                                core::uniform(rng, 0.5 * kD, 3 * kD)), kD, 2650);
+  neighbor::MoverAwareVerletList a(0.2 * kD);
+  (void)a.update(s, box);
+  for (std::uint32_t i = 0; i < s.size(); i += 9) s.position(0, i) += 0.3 * kD;  // some movers
+  for (std::uint32_t i = 0; i < s.size(); ++i) box.wrap(s.position.col(i));
+  (void)a.update(s, box);
+  neighbor::MoverAwareVerletList b(0.2 * kD);
+  b.rebuild_from(a.reference_positions(), s, box);
+  (void)b.update(s, box);
+  EXPECT_EQ(a.pairs().first, b.pairs().first);
+  EXPECT_EQ(a.pairs().second, b.pairs().second);
+}
