@@ -57,6 +57,12 @@ void CellList::build(const Eigen::Matrix3Xd& position, const core::PeriodicBox& 
   dy_offsets_ = unique_offsets(ny_);
 
   const auto n = static_cast<std::size_t>(position.cols());
+  // Only the layers up to the highest grain are needed (the bed is a few cells deep in a
+  // box hundreds of cells tall); grains above them would be clamped into the top one.
+  int top = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    top = std::max(top, clamp_cell(position(2, static_cast<Eigen::Index>(i)) * inv_wz_, nz_));
+  nz_ = top + 1;
   const auto cells = static_cast<std::size_t>(nx_) * ny_ * nz_;
   cell_of_.resize(n);
   cell_start_.assign(cells + 1, 0);
@@ -85,9 +91,10 @@ namespace {
 
 // Pairs of grain i with every grain in cells [begin, end) of the sorted array, passing `keep`.
 template <class Keep>
-void scan_cell(std::uint32_t i, const std::uint32_t* begin, const std::uint32_t* end,
-               const double* x, const double* r, double lx, double ly, double skin, Keep keep,
-               PairList& out) {
+[[gnu::always_inline]] inline void scan_cell(std::uint32_t i, const std::uint32_t* begin,
+                                             const std::uint32_t* end, const double* x,
+                                             const double* r, double lx, double ly, double skin,
+                                             Keep keep, PairList& out) {
   const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2], ri = r[i] + skin;
   for (const std::uint32_t* it = begin; it != end; ++it) {
     const std::uint32_t j = *it;
@@ -103,10 +110,14 @@ void scan_cell(std::uint32_t i, const std::uint32_t* begin, const std::uint32_t*
   }
 }
 
+// Periodic neighbour index for an offset of at most one cell.
+inline int wrap_cell(int c, int n) { return c < 0 ? c + n : (c >= n ? c - n : c); }
+
 }  // namespace
 
 void CellList::find_pairs(const Eigen::Matrix3Xd& position, const Eigen::VectorXd& radius,
                           const core::PeriodicBox& box, double skin, PairList& out) const {
+  // Keep the capacity: after the first build the lists are reused without allocating.
   out.clear();
   const auto n = static_cast<std::size_t>(position.cols());
   if (n != cell_of_.size())
@@ -138,7 +149,7 @@ void CellList::find_pairs(const Eigen::Matrix3Xd& position, const Eigen::VectorX
             for (const auto& o : forward) {
               const int jz = iz + o[2];
               if (jz >= nz_) continue;  // open in z: no images
-              const int jx = (ix + o[0] + nx_) % nx_, jy = (iy + o[1] + ny_) % ny_;
+              const int jx = wrap_cell(ix + o[0], nx_), jy = wrap_cell(iy + o[1], ny_);
               const auto cj = static_cast<std::size_t>(cell_index(jx, jy, jz));
               scan_cell(i, sorted + cell_start_[cj], sorted + cell_start_[cj + 1], x, r, lx, ly,
                         skin, any, out);
