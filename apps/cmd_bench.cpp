@@ -161,6 +161,8 @@ void run_bench(const BenchOptions& o) {
   fmt::print("work:        {} neighbour rebuilds, {:.1f} candidate pairs and {:.1f} contacts per step, "
              "max overlap {:.3g} d\n",
              one.rebuilds, one.mean_pairs, contacts_per_step, one.stats.max_overlap_ratio);
+  fmt::print("end state:   kinetic energy {:.8g} J, {} deep overlaps\n", one.kinetic_energy,
+             one.stats.deep_overlaps);
   fmt::print("all cores:   {:.4g} particle-steps/s with {} threads ({:.4g} per core){}\n", rate_all,
              o.threads, rate_all / o.threads, identical ? "" : "  WARNING: copies differ");
   fmt::print("({})\n", note);

@@ -35,10 +35,16 @@ for r in $(seq 1 "$REPS"); do
   slt_rate=$(json_field "$tmp/slt_r$r.json" particle_steps_per_s_one_thread)
   slt_per_cpu=$(json_field "$tmp/slt_r$r.json" particle_steps_per_cpu_s_one_thread)
   slt_all=$(json_field "$tmp/slt_r$r.json" particle_steps_per_s_all_cores)
+  # Same physics? LAMMPS's thermo KE at the last step (column c_ke) against ours.
+  lmp_ke=$(awk -v n="$NSTEPS" '$1==n && NF>=4 {ke=$4} END{print ke}' "$tmp/lmp_r$r/bench_np1_r1.log")
+  slt_ke=$(json_field "$tmp/slt_r$r.json" final_kinetic_energy_J)
   echo "rep=$r lammps_1rank=$lmp_rate (cpu use ${lmp_cpu_pct}%, per cpu-s $lmp_per_cpu)" \
        "saltation_1thread=$(printf %.6g "$slt_rate") (per cpu-s $(printf %.6g "$slt_per_cpu"))" \
        "saltation_all_cores=$(printf %.6g "$slt_all") [$THREADS copies]" \
        "ratio=$(awk -v a="$slt_rate" -v b="$lmp_rate" 'BEGIN{printf "%.3f", a/b}')"
+  echo "rep=$r kinetic energy after $NSTEPS steps: lammps=$lmp_ke J saltation=$(printf %.8g "$slt_ke") J" \
+       "(relative difference $(awk -v a="$slt_ke" -v b="$lmp_ke" 'BEGIN{printf "%.2g", (a-b)/b}'); the" \
+       "trajectories part slowly, as any two codes' do: rounding differs)"
   echo "$lmp_rate" >>"$tmp/lmp"; echo "$lmp_per_cpu" >>"$tmp/lmp_cpu"
   echo "$slt_rate" >>"$tmp/slt"; echo "$slt_per_cpu" >>"$tmp/slt_cpu"; echo "$slt_all" >>"$tmp/slt_all"
 done
