@@ -15,4 +15,5 @@ target_compile_definitions(saltation PRIVATE SALTATION_VERSION="${PROJECT_VERSIO
                            SALTATION_GIT_COMMIT="${SALTATION_GIT_COMMIT}"
                            SALTATION_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
                            SALTATION_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+                           SALTATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            SALTATION_COMPILE_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${SALTATION_BUILD_TYPE_UPPER}} -ffp-contract=off")

@@ -1,0 +1,183 @@
+// `saltation reproduce`: the one-command reproduction of Figures 1–2 of Pähtz et al.
+// (GRL 2015): bed, u* sweep with samples, ensemble averages, every fit of model.md §9,
+// the time-step check of §3, tables and figures, all in one results folder.
+#include <fmt/core.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "app_support.hpp"
+#include "command_registry.hpp"
+#include "config_file.hpp"
+#include "ensemble/sweep.hpp"
+#include "reproduce_analysis.hpp"
+#include "sim/bed_preparation.hpp"
+
+namespace {
+using namespace saltation;
+
+struct ReproduceArgs {
+  std::string out = "results/paper-reproduction";
+  std::string preset = "full";
+  std::string config;
+  std::vector<std::string> overrides;
+  std::vector<double> shear_velocities;
+  int samples = 0;
+  double end_time = 0.0;
+  int threads = 0;
+  bool no_dt_check = false;
+  bool no_plots = false;
+  bool json = false;
+};
+
+struct Preset {
+  std::vector<double> shear_velocities;
+  int samples;
+  double end_time;  // [s]
+};
+
+Preset preset_named(const std::string& name) {
+  if (name == "full") return {{0.4, 0.5, 0.6, 0.7, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8}, 15, 3.0};
+  // A pipeline check in a few minutes: short runs that show the start of transport only.
+  if (name == "quick") return {{0.6, 1.2}, 3, 0.25};
+  throw std::invalid_argument(fmt::format("--preset = '{}': choose 'full' or 'quick'", name));
+}
+
+void run_plots(const std::filesystem::path& folder) {
+  const std::string script = std::string(SALTATION_SOURCE_DIR) + "/scripts/plot_figures.py";
+  // Debian's interpreter: it has matplotlib and h5py from Debian's packages.
+  const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}'", script, folder.string());
+  if (std::system(cmd.c_str()) != 0)
+    throw std::runtime_error(fmt::format("plotting failed: {} (are python3-matplotlib and python3-h5py "
+                                         "installed? bash ci/install-deps.sh)", cmd));
+}
+
+void reproduce(const ReproduceArgs& args) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const Preset preset = preset_named(args.preset);
+  sim::SimulationConfig base = args.config.empty() ? app::parse_config("", "defaults", args.overrides)
+                                                   : app::load_config(args.config, args.overrides);
+  base.time.end_time = args.end_time > 0 ? args.end_time : preset.end_time;
+  const std::size_t samples = static_cast<std::size_t>(args.samples > 0 ? args.samples : preset.samples);
+  const auto shear = args.shear_velocities.empty() ? preset.shear_velocities : args.shear_velocities;
+  const int threads = args.threads > 0 ? args.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  sim::require_valid(base);
+  const std::filesystem::path folder = args.out;
+  std::filesystem::create_directories(folder);
+
+  // 1. The bed, once; reused when the folder already has one.
+  const auto bed_file = folder / "bed.h5";
+  if (!std::filesystem::exists(bed_file)) {
+    app::ProgressPrinter progress("bed");
+    sim::Provenance prov = app::make_provenance(base);
+    const auto bed = sim::prepare_bed(base, [&](double t, double ke) {
+      progress.update(t / base.bed_preparation.max_settle_time, fmt::format("t = {:.3f} s  KE/(N m g d) = {:.2e}", t, ke));
+    });
+    prov.end_time = sim::utc_now();
+    sim::save_bed(bed_file, bed, prov);
+    progress.finish(fmt::format("{} grains settled in {:.2f} s", bed.state.size(), bed.settle_time));
+  }
+  const sim::PreparedBed bed = sim::load_bed(bed_file);
+
+  // 2. The sweep, and the time-step check at u* = 1.2 m/s with half the step (model.md §3).
+  ensemble::SweepPlan plan;
+  plan.folder = folder;
+  plan.samples = samples;
+  for (std::size_t i = 0; i < shear.size(); ++i) {
+    sim::SimulationConfig c = base;
+    c.wind.shear_velocity = shear[i];
+    sim::require_valid(c);
+    plan.points.push_back({ensemble::shear_label(shear[i]), c, i});
+  }
+  std::vector<ensemble::SweepPoint> dt_points;
+  if (!args.no_dt_check) {
+    sim::SimulationConfig c = base;
+    c.wind.shear_velocity = 1.2;
+    c.time.steps_per_collision = 2 * base.time.steps_per_collision;
+    // Its own stream block, after the sweep's, so that it never shares launches with them.
+    dt_points.push_back({"halfstep_" + ensemble::shear_label(1.2), c, shear.size()});
+  }
+  ensemble::SweepPlan all = plan;
+  all.points.insert(all.points.end(), dt_points.begin(), dt_points.end());
+  auto provenance_of = [](const sim::SimulationConfig& c) { return app::make_provenance(c); };
+  const auto jobs = ensemble::sweep_jobs(all, provenance_of);
+
+  app::ProgressPrinter progress("reproduce");
+  ensemble::JobsOptions options;
+  options.threads = threads;
+  options.stop_requested = &app::install_stop_handlers();
+  const double total_particle_time = static_cast<double>(jobs.size());
+  options.progress = [&](const ensemble::JobsProgress& p) {
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    progress.update(p.fraction, fmt::format("{}/{} samples done, {:.0f} steps/s, {:.0f} s elapsed", p.finished,
+                                            p.total, p.steps_per_second, wall));
+  };
+  (void)total_particle_time;
+  const auto result = ensemble::run_jobs(jobs, bed, options);
+  if (!result.errors.empty()) {
+    std::string msg = fmt::format("{} sample(s) failed:", result.errors.size());
+    for (const auto& e : result.errors) msg += "\n  - " + e;
+    throw std::runtime_error(msg);
+  }
+  if (result.interrupted) {
+    progress.finish("interrupted: finished samples are kept; run the same command again to continue");
+    std::exit(130);
+  }
+  progress.finish(fmt::format("{} samples run, {} found finished", result.completed, result.skipped));
+
+  // 3. Ensemble averages, fits, tables, figures.
+  (void)ensemble::reduce_sweep(all, provenance_of);
+  app::AnalysisInputs inputs;
+  inputs.folder = folder;
+  inputs.air_density = base.wind.drag.fluid_density;
+  inputs.gravity = base.grains.gravity;
+  inputs.bootstrap_seed = base.run.seed;
+  for (const auto& p : plan.points)
+    inputs.points.push_back({p.label, p.config.wind.shear_velocity, std::filesystem::relative(ensemble::ensemble_file(all, p), folder)});
+  for (const auto& p : dt_points)
+    inputs.dt_check.push_back({p.label, p.config.wind.shear_velocity, std::filesystem::relative(ensemble::ensemble_file(all, p), folder)});
+  nlohmann::json fits = app::analyse_sweep(inputs);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const nlohmann::json run_info{{"command", app::make_provenance(base).command_line},
+                                {"git_commit", SALTATION_GIT_COMMIT},
+                                {"finished", sim::utc_now()},
+                                {"wall_seconds", wall},
+                                {"threads", threads},
+                                {"preset", args.preset},
+                                {"samples_run_now", result.completed},
+                                {"samples_found_finished", result.skipped}};
+  fits["run_info"] = run_info;
+  fits["config"] = app::to_toml(base, false);
+  std::ofstream(folder / "fits.json") << fits.dump(2) << "\n";
+  app::write_summaries(folder, fits, run_info);
+  if (!args.no_plots) run_plots(folder);
+  if (args.json) {
+    fmt::print("{}\n", fits.dump(2));
+  } else {
+    std::ifstream md(folder / "summary.md");
+    std::string line;
+    while (std::getline(md, line)) fmt::print("{}\n", line);
+  }
+}
+
+void register_reproduce(CLI::App& parent) {
+  auto* cmd = parent.add_subcommand("reproduce", "Reproduce Figures 1-2 of Pähtz et al. (GRL 2015) in one results folder");
+  auto args = std::make_shared<ReproduceArgs>();
+  cmd->add_option("-o,--out", args->out, "Results folder")->capture_default_str();
+  cmd->add_option("--preset", args->preset, "full (the paper's sweep, 15 samples, 3 s) or quick (pipeline check)")->capture_default_str();
+  cmd->add_option("--config", args->config, "Base configuration (TOML); default: the paper's values");
+  cmd->add_option("--set", args->overrides, "Override a key of the base configuration");
+  cmd->add_option("--shear-velocities", args->shear_velocities, "u* values [m/s] instead of the preset's");
+  cmd->add_option("--samples", args->samples, "Samples per u* instead of the preset's");
+  cmd->add_option("--end-time", args->end_time, "Simulated time per run [s] instead of the preset's");
+  cmd->add_option("--threads", args->threads, "Worker threads (default: all cores); results do not depend on it");
+  cmd->add_flag("--no-dt-check", args->no_dt_check, "Skip the half-time-step rerun at u* = 1.2 m/s");
+  cmd->add_flag("--no-plots", args->no_plots, "Do not draw the figures");
+  cmd->add_flag("--json", args->json, "Print fits.json instead of the summary");
+  cmd->callback([args] { reproduce(*args); });
+}
+const saltation::app::CommandRegistration reg{"reproduce", register_reproduce};
+}  // namespace

@@ -1,0 +1,37 @@
+#pragma once
+// The analysis step of `saltation reproduce`: reads the ensemble files of a sweep, fits
+// everything of model.md §9 for every meaning of "above the bed" (§8), and writes
+// fits.json (read by scripts/plot_figures.py), summary.csv and summary.md.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace saltation::app {
+
+struct AnalysedPoint {
+  std::string label;
+  double shear_velocity = 0.0;           ///< [m/s]
+  std::filesystem::path ensemble_file;   ///< relative to the results folder
+};
+
+struct AnalysisInputs {
+  std::filesystem::path folder;          ///< results folder
+  std::vector<AnalysedPoint> points;     ///< the sweep
+  std::vector<AnalysedPoint> dt_check;   ///< the same u* at half the time step (may be empty)
+  double air_density = 1.174;            ///< rho_f [kg/m^3]
+  double gravity = 9.81;                 ///< g [m/s^2]
+  std::uint64_t bootstrap_seed = 1;
+  int bootstrap_replicates = 1000;
+};
+
+/// Fits every selection; returns the JSON written to fits.json (all selections, the
+/// default first).
+nlohmann::json analyse_sweep(const AnalysisInputs& inputs);
+
+/// Writes summary.csv and summary.md from analyse_sweep()'s result (plus `run_info`:
+/// command, commit, wall time).
+void write_summaries(const std::filesystem::path& folder, const nlohmann::json& fits,
+                     const nlohmann::json& run_info);
+
+}  // namespace saltation::app
