@@ -17,9 +17,9 @@ MoverAwareVerletList::MoverAwareVerletList(double skin, double mover_fraction)
 
 void MoverAwareVerletList::build(const Eigen::Matrix3Xd& reference, const core::ParticleState& state,
                                  const core::PeriodicBox& box) {
-  const double max_radius = state.size() > 0 ? state.radius.maxCoeff() : 0.0;
+  max_radius_ = state.size() > 0 ? state.radius.maxCoeff() : 0.0;
   reference_ = reference;
-  cells_.build(reference_, box, 2.0 * max_radius + skin_);
+  cells_.build(reference_, box, 2.0 * max_radius_ + skin_);
   cells_.find_pairs(reference_, state.radius, box, skin_, static_pairs_);
   built_ = true;
   ++rebuild_count_;
@@ -82,19 +82,27 @@ void MoverAwareVerletList::assemble(const core::ParticleState& state, const core
     const double cut = state.radius[a] + state.radius[b];
     return sx * sx + sy * sy + sz * sz < cut * cut;
   };
-  for (std::size_t m = 0; m < movers_.size(); ++m) {
-    const std::uint32_t i = movers_[m];
+  for (const std::uint32_t i : movers_) {
     cells_.for_each_near(state.position.col(i), box, [&](std::uint32_t j) {
       if (!is_mover_[j] && touching(i, j)) {
         pairs_.first.push_back(std::min(i, j));
         pairs_.second.push_back(std::max(i, j));
       }
     });
-    for (std::size_t k = m + 1; k < movers_.size(); ++k) {
-      const std::uint32_t j = movers_[k];
+  }
+  // Mover pairs by a sweep in z: sorted by height, a mover can only touch those less than
+  // one contact distance above it. Ties are broken by index, so the order is deterministic.
+  by_height_.clear();
+  for (const std::uint32_t i : movers_) by_height_.emplace_back(state.position(2, i), i);
+  std::sort(by_height_.begin(), by_height_.end());
+  const double reach = 2.0 * max_radius_;
+  for (std::size_t a = 0; a < by_height_.size(); ++a) {
+    const auto [za, i] = by_height_[a];
+    for (std::size_t b = a + 1; b < by_height_.size() && by_height_[b].first - za < reach; ++b) {
+      const std::uint32_t j = by_height_[b].second;
       if (touching(i, j)) {
-        pairs_.first.push_back(i);
-        pairs_.second.push_back(j);
+        pairs_.first.push_back(std::min(i, j));
+        pairs_.second.push_back(std::max(i, j));
       }
     }
   }

@@ -14,6 +14,7 @@
 // of the last build, so a run resumed with rebuild_from(reference) is bit-identical.
 #include <Eigen/Core>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/particle_state.hpp"
@@ -59,7 +60,9 @@ class MoverAwareVerletList {
   CellList cells_;
   Eigen::Matrix3Xd reference_;
   PairList static_pairs_, pairs_;
+  double max_radius_ = 0.0;  // at the last build [m]
   std::vector<std::uint32_t> movers_;
+  std::vector<std::pair<double, std::uint32_t>> by_height_;  // movers sorted by z
   std::vector<char> is_mover_;
   bool pairs_are_static_ = false;
   std::vector<std::uint32_t> filtered_for_;  // the movers the head of pairs_ excludes

@@ -45,6 +45,10 @@ wind::WindParams bottom_wind_params(const SimulationConfig& config) {
   return p;
 }
 
+// Rebuild the neighbour list when more than a quarter of the grains are movers: measured at
+// u* = 1.8 m/s (0.6 s from the paper's bed), 0.25 ran in 29 s, 0.05 in 44 s, 0.5 in 70 s.
+constexpr double kMoverFraction = 0.25;
+
 std::uint64_t steps_in(double interval, double dt) {
   return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval / dt)));
 }
@@ -66,7 +70,7 @@ Simulation::Simulation(const SimulationConfig& config, core::ParticleState state
       law_(contact::make_contact_law(config.contact, dt_,
                                      core::sphere_mass(config.grains.sizes.mean_diameter,
                                                        config.grains.density))),
-      neighbors_(kSkinDiameters * config.grains.sizes.mean_diameter),
+      neighbors_(kSkinDiameters * config.grains.sizes.mean_diameter, kMoverFraction),
       wind_(config.wind, box_),
       bed_(bed_height_params(config), box_),
       bottom_wind_(bottom_wind_params(config), box_),
