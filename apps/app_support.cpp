@@ -26,7 +26,10 @@ double wall_seconds() {
 
 void set_command_line(int argc, char** argv) {
   g_command_line.clear();
-  for (int i = 0; i < argc; ++i) g_command_line += (i ? " " : "") + std::string(argv[i]);
+  for (int i = 0; i < argc; ++i) {
+    if (i) g_command_line += ' ';
+    g_command_line += argv[i];  // appended, not "a" + b: GCC 12 -Wrestrict false positive
+  }
 }
 
 sim::Provenance make_provenance(const sim::SimulationConfig& config) {

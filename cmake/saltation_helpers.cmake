@@ -9,11 +9,18 @@ function(saltation_add_component name)
   target_link_libraries(saltation_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
 endfunction()
 
-# saltation_add_unit_test(<name> SOURCES ... DEPS ...)
-#   One GoogleTest executable per component, discovered by CTest and labelled `unit`.
+# saltation_add_unit_test(<name> SOURCES ... DEPS ... [LABELS slow ...])
+#   One GoogleTest executable per component, labelled `unit`. Without extra labels each
+#   test case is discovered as its own CTest test; with extra labels (e.g. `slow`) the
+#   executable is one CTest test, because gtest_discover_tests cannot carry a label list.
 function(saltation_add_unit_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main)
-  gtest_discover_tests(${name} PROPERTIES LABELS "unit;${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+  if(ARG_LABELS)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS "unit;${ARG_LABELS}")
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
