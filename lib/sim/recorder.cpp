@@ -62,6 +62,7 @@ void Recorder::sample(Simulation& sim) {
   const double steps = std::max<double>(1.0, static_cast<double>(diag.steps));
   series_.append("wind_sweeps_mean", static_cast<double>(diag.wind_sweeps) / steps, "1");
   series_.append("wind_sweeps_max", static_cast<double>(diag.max_wind_sweeps), "1");
+  series_.append("wind_unconverged_steps", static_cast<double>(diag.wind_unconverged_steps), "1");
   series_.append("neighbor_rebuilds", static_cast<double>(diag.neighbor_rebuilds), "1");
   series_.append("fluid_bed_stress", sim.wind().last_report().fluid_bed_stress, "Pa");
   for (const double zd : config_.measurement.wind_probe_diameters) {

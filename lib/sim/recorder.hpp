@@ -29,6 +29,12 @@ struct ProfileSeries {
   std::vector<std::vector<double>> density, momentum, second_moment, wind;
 };
 
+/// Particle snapshots (positions, velocities, diameters) at time.snapshot_interval.
+struct Snapshot {
+  double time = 0.0;  ///< [s]
+  core::ParticleState state;
+};
+
 class Recorder {
  public:
   explicit Recorder(const SimulationConfig& config);
@@ -37,17 +43,22 @@ class Recorder {
   void sample(Simulation& sim);
   /// Records one set of vertical profiles.
   void sample_profiles(const Simulation& sim);
+  /// Keeps a copy of the grains for the output's /snapshots (and its XDMF file).
+  void sample_snapshot(const Simulation& sim) { snapshots_.push_back({sim.time(), sim.state()}); }
 
   [[nodiscard]] const TimeSeries& series() const { return series_; }
   [[nodiscard]] const ProfileSeries& profiles() const { return profiles_; }
   TimeSeries& series() { return series_; }
   ProfileSeries& profiles() { return profiles_; }
+  [[nodiscard]] const std::vector<Snapshot>& snapshots() const { return snapshots_; }
+  std::vector<Snapshot>& snapshots() { return snapshots_; }
 
  private:
   SimulationConfig config_;
   std::size_t profile_bins_;
   TimeSeries series_;
   ProfileSeries profiles_;
+  std::vector<Snapshot> snapshots_;
 };
 
 }  // namespace saltation::sim

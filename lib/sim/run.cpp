@@ -37,6 +37,7 @@ RunOutcome run_sample(const SimulationConfig& config, const PreparedBed& bed, co
     sim = std::make_unique<Simulation>(config, std::move(c.state), Forcing::Wind, c.resume);
     recorder.series() = std::move(c.series);
     recorder.profiles() = std::move(c.profiles);
+    recorder.snapshots() = std::move(c.snapshots);
   } else {
     core::ParticleState state = bed.state;
     core::Rng rng(core::derive_seed(config.run.seed, 1 + config.run.sample));
@@ -44,6 +45,7 @@ RunOutcome run_sample(const SimulationConfig& config, const PreparedBed& bed, co
     sim = std::make_unique<Simulation>(config, std::move(state), Forcing::Wind);
     recorder.sample(*sim);
     recorder.sample_profiles(*sim);
+    if (config.time.snapshot_interval > 0.0) recorder.sample_snapshot(*sim);
   }
 
   const double dt = sim->time_step();
@@ -52,6 +54,9 @@ RunOutcome run_sample(const SimulationConfig& config, const PreparedBed& bed, co
   const std::uint64_t sample_every = steps_for(t.sample_interval, dt);
   const std::uint64_t profile_every = steps_for(t.profile_interval, dt);
   const std::uint64_t checkpoint_every = steps_for(t.checkpoint_interval, dt);
+  // Snapshots fall on sample steps too (a multiple of the sample interval).
+  const std::uint64_t snapshot_every =
+      t.snapshot_interval > 0.0 ? sample_every * std::max<std::uint64_t>(1, steps_for(t.snapshot_interval, dt) / sample_every) : 0;
 
   using clock = std::chrono::steady_clock;
   const auto wall_start = clock::now();
@@ -64,6 +69,7 @@ RunOutcome run_sample(const SimulationConfig& config, const PreparedBed& bed, co
     if (s % sample_every != 0) continue;
     recorder.sample(*sim);
     if (s % profile_every == 0) recorder.sample_profiles(*sim);
+    if (snapshot_every > 0 && s % snapshot_every == 0) recorder.sample_snapshot(*sim);
     const bool stop = options.stop_requested && options.stop_requested->load();
     if (stop || s % checkpoint_every == 0) save_checkpoint(checkpoint, *sim, recorder, options.provenance);
     if (stop) return RunOutcome::Interrupted;

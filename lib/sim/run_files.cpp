@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "io/h5_file.hpp"
+#include "io/snapshots.hpp"
 
 namespace saltation::sim {
 namespace {
@@ -143,6 +144,29 @@ ProfileSeries read_profiles(const io::H5File& f) {
   return p;
 }
 
+void write_snapshots(io::H5File& f, const std::vector<Snapshot>& snapshots) {
+  for (std::size_t k = 0; k < snapshots.size(); ++k)
+    io::write_snapshot(f, k, snapshots[k].state, snapshots[k].time);
+}
+
+std::vector<Snapshot> read_snapshots(const io::H5File& f) {
+  std::vector<Snapshot> out;
+  if (!f.exists("/snapshots")) return out;
+  for (const auto& name : f.list("/snapshots")) {
+    const std::string g = "/snapshots/" + name;
+    Snapshot s;
+    s.time = f.attribute_double(g, "time");
+    const Eigen::MatrixXd x = f.read_matrix(g + "/position");
+    const auto d = f.read_vector(g + "/diameter");
+    s.state.resize(d.size());
+    s.state.position = x.transpose();
+    s.state.velocity = f.read_matrix(g + "/velocity").transpose();
+    for (std::size_t i = 0; i < d.size(); ++i) s.state.radius[static_cast<Eigen::Index>(i)] = 0.5 * d[i];
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
 std::string join_names(const std::vector<std::string>& names) {
   std::string s;
   for (const auto& n : names) s += (s.empty() ? "" : ",") + n;
@@ -196,6 +220,7 @@ void save_checkpoint(const std::filesystem::path& path, const Simulation& sim, c
   write_series(f, "/timeseries", recorder.series());
   f.set_attribute("/timeseries", "order", join_names(recorder.series().names));
   write_profiles(f, recorder.profiles());
+  write_snapshots(f, recorder.snapshots());
   f.commit();
 }
 
@@ -213,6 +238,7 @@ Checkpoint load_checkpoint(const std::filesystem::path& path) {
   c.resume.neighbor_reference = f.read_matrix("/checkpoint/neighbor_reference").transpose();
   c.series = read_series(f, "/timeseries");
   c.profiles = read_profiles(f);
+  c.snapshots = read_snapshots(f);
   c.config_toml = f.read_string("/provenance/config");
   return c;
 }
@@ -228,7 +254,9 @@ void write_run_output(const std::filesystem::path& path, const Simulation& sim,
   f.set_attribute("/final_state", "time", sim.time());
   f.set_attribute("/", "time_step", sim.time_step());
   f.set_attribute("/", "steps", static_cast<std::int64_t>(sim.step_count()));
+  write_snapshots(f, recorder.snapshots());
   f.commit();
+  if (!recorder.snapshots().empty()) io::write_xdmf(path, io::xdmf_path_for(path));
 }
 
 }  // namespace saltation::sim

@@ -38,6 +38,7 @@ struct Checkpoint {
   ResumeState resume;
   TimeSeries series;
   ProfileSeries profiles;
+  std::vector<Snapshot> snapshots;
   std::string config_toml;
 };
 
@@ -45,7 +46,8 @@ void save_checkpoint(const std::filesystem::path& path, const Simulation& sim, c
                      const Provenance& provenance);
 [[nodiscard]] Checkpoint load_checkpoint(const std::filesystem::path& path);
 
-/// The run's output: time series, profiles, final state, diagnostics and provenance.
+/// The run's output: time series, profiles, final state, diagnostics and provenance, and
+/// the particle snapshots if any (then also an XDMF file beside it for ParaView).
 void write_run_output(const std::filesystem::path& path, const Simulation& sim,
                       const Recorder& recorder, const Provenance& provenance);
 

@@ -127,6 +127,7 @@ void Simulation::compute_forces() {
         wind_.apply(state_, state_.velocity, bed_height_, time_, state_.force);
     diagnostics_.imaginary_root_cells += report.imaginary_root_cells;
     diagnostics_.wind_sweeps += report.sweeps;
+    if (!report.converged) ++diagnostics_.wind_unconverged_steps;
     diagnostics_.max_wind_sweeps =
         std::max<std::uint64_t>(diagnostics_.max_wind_sweeps, report.sweeps);
   }

@@ -28,6 +28,7 @@ struct StepDiagnostics {
   std::uint64_t imaginary_root_cells = 0;  ///< wind cells where tau_p > rho_f u*^2 [-]
   std::uint64_t wind_sweeps = 0;           ///< upward sweeps of the coupling solve [-]
   std::uint64_t max_wind_sweeps = 0;       ///< most sweeps in one step [-]
+  std::uint64_t wind_unconverged_steps = 0;  ///< steps whose root find missed its tolerance [-]
   std::uint64_t neighbor_rebuilds = 0;     ///< Verlet-list rebuilds [-]
 };
 

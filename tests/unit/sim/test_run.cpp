@@ -130,3 +130,48 @@ TEST(Run, LaunchedGrainsStartAloftWithTheConfiguredVelocity) {
   EXPECT_GE(grains.front(), 3.0);
   std::filesystem::remove_all(dir);
 }
+
+TEST(Run, SnapshotsAreWrittenWithAnXdmfFileBeside) {
+  auto c = small_config();
+  c.time.snapshot_interval = 0.01;
+  const auto bed = sim::prepare_bed(c);
+  const auto dir = temp_dir();
+  sim::RunOptions run;
+  run.output = dir / "run.h5";
+  run.provenance = provenance_for("a");
+  ASSERT_EQ(sim::run_sample(c, bed, run), sim::RunOutcome::Completed);
+  const auto f = io::H5File::open_read(run.output);
+  const auto names = f.list("/snapshots");
+  ASSERT_EQ(names.size(), 3u);  // t = 0, 0.01, 0.02 s
+  // Samples fall on whole steps, so their times are multiples of the step, not of 10 ms.
+  const double dt = f.attribute_double("/", "time_step");
+  EXPECT_NEAR(f.attribute_double("/snapshots/" + names[1], "time"), 0.01, dt);
+  const auto d = f.read_vector("/snapshots/" + names[1] + "/diameter");
+  const auto r = f.read_vector("/final_state/radius");
+  ASSERT_EQ(d.size(), r.size());
+  for (std::size_t i = 0; i < d.size(); ++i) EXPECT_EQ(d[i], 2.0 * r[i]);
+  EXPECT_TRUE(std::filesystem::exists(dir / "run.xdmf"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Run, BlowUpStopsWithTheGrainTheTimeAndACauseAndKeepsTheCheckpoint) {
+  auto c = small_config();
+  // A launch far faster than any wind: the sanity check must stop the run at once.
+  c.launch.velocity_x = 500.0;
+  const auto bed = sim::prepare_bed(c);
+  const auto dir = temp_dir();
+  sim::RunOptions run;
+  run.output = dir / "run.h5";
+  run.provenance = provenance_for("a");
+  try {
+    (void)sim::run_sample(c, bed, run);
+    FAIL() << "the run should have stopped";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("grain 6"), std::string::npos) << what;  // the first launched grain
+    EXPECT_NE(what.find("t = "), std::string::npos) << what;
+    EXPECT_NE(what.find("likely cause"), std::string::npos) << what;
+  }
+  EXPECT_FALSE(std::filesystem::exists(run.output));  // no half-written output in its place
+  std::filesystem::remove_all(dir);
+}
