@@ -25,9 +25,7 @@ void register_config(CLI::App& parent) {
     using namespace saltation;
     if (args->check.empty() && !args->defaults)
       throw std::invalid_argument("config: give --defaults or --check FILE");
-    const sim::SimulationConfig config = args->check.empty()
-                                             ? app::parse_config("", "defaults", args->overrides)
-                                             : app::load_config(args->check, args->overrides);
+    const sim::SimulationConfig config = app::config_from(args->check, args->overrides);
     if (args->json) {
       nlohmann::json j{{"valid", true}, {"toml", app::to_toml(config, false)}};
       fmt::print("{}\n", j.dump(2));

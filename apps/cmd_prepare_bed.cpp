@@ -25,9 +25,7 @@ void register_prepare_bed(CLI::App& parent) {
   cmd->add_flag("--json", args->json, "Print the result as JSON");
   cmd->callback([args] {
     using namespace saltation;
-    const sim::SimulationConfig config = args->config.empty()
-                                             ? app::parse_config("", "defaults", args->overrides)
-                                             : app::load_config(args->config, args->overrides);
+    const sim::SimulationConfig config = app::config_from(args->config, args->overrides);
     sim::Provenance provenance = app::make_provenance(config);
     app::ProgressPrinter progress("prepare-bed");
     const double max_time = config.bed_preparation.max_settle_time;

@@ -58,8 +58,7 @@ void run_plots(const std::filesystem::path& folder) {
 void reproduce(const ReproduceArgs& args) {
   const auto wall_start = std::chrono::steady_clock::now();
   const Preset preset = preset_named(args.preset);
-  sim::SimulationConfig base = args.config.empty() ? app::parse_config("", "defaults", args.overrides)
-                                                   : app::load_config(args.config, args.overrides);
+  sim::SimulationConfig base = app::config_from(args.config, args.overrides);
   base.time.end_time = args.end_time > 0 ? args.end_time : preset.end_time;
   const std::size_t samples = static_cast<std::size_t>(args.samples > 0 ? args.samples : preset.samples);
   const auto shear = args.shear_velocities.empty() ? preset.shear_velocities : args.shear_velocities;

@@ -30,9 +30,7 @@ void register_run(CLI::App& parent) {
   cmd->add_flag("--json", args->json, "Print the result as JSON");
   cmd->callback([args] {
     using namespace saltation;
-    const sim::SimulationConfig config = args->config.empty()
-                                             ? app::parse_config("", "defaults", args->overrides)
-                                             : app::load_config(args->config, args->overrides);
+    const sim::SimulationConfig config = app::config_from(args->config, args->overrides);
     const sim::PreparedBed bed = sim::load_bed(args->bed);
     sim::RunOptions options;
     options.output = args->out;

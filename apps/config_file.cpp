@@ -336,6 +336,10 @@ sim::SimulationConfig load_config(const std::filesystem::path& path, const std::
   return parse_config(buffer.str(), path.string(), overrides);
 }
 
+sim::SimulationConfig config_from(const std::string& path, const std::vector<std::string>& overrides) {
+  return path.empty() ? parse_config("", "defaults", overrides) : load_config(path, overrides);
+}
+
 std::string to_toml(const sim::SimulationConfig& config, bool with_comments) {
   std::string out;
   if (with_comments)

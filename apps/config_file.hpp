@@ -25,6 +25,10 @@ namespace saltation::app {
 [[nodiscard]] sim::SimulationConfig load_config(const std::filesystem::path& path,
                                                 const std::vector<std::string>& overrides);
 
+/// load_config(path, overrides), or the defaults with the overrides when path is empty
+/// (every command takes an optional configuration file).
+[[nodiscard]] sim::SimulationConfig config_from(const std::string& path, const std::vector<std::string>& overrides);
+
 /// A complete TOML file for `config`; with comments it documents every key, its unit and
 /// the paper's default. Deterministic: the same configuration gives the same text.
 [[nodiscard]] std::string to_toml(const sim::SimulationConfig& config, bool with_comments);

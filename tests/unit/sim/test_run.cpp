@@ -39,6 +39,20 @@ sim::Provenance provenance_for(const std::string& tag) {
   return p;
 }
 
+// A run stopped before its start ends at its first sample, leaving a checkpoint.
+sim::RunOptions interrupted_run(const sim::SimulationConfig& c, const sim::PreparedBed& bed,
+                                const std::filesystem::path& output, const std::string& tag) {
+  static std::atomic<bool> stop{true};
+  stop = true;
+  sim::RunOptions part;
+  part.output = output;
+  part.provenance = provenance_for(tag);
+  part.stop_requested = &stop;
+  EXPECT_EQ(sim::run_sample(c, bed, part), sim::RunOutcome::Interrupted);
+  part.stop_requested = nullptr;
+  return part;
+}
+
 std::filesystem::path temp_dir() {
   auto d = std::filesystem::temp_directory_path() /
            ("saltation_test_run_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
@@ -72,16 +86,9 @@ TEST(Run, ResumedRunIsBitIdenticalToUninterrupted) {
   whole.provenance = provenance_for("a");
   ASSERT_EQ(sim::run_sample(c, bed, whole), sim::RunOutcome::Completed);
 
-  // A stop requested before the start ends the run at its first sample, with a checkpoint.
-  std::atomic<bool> stop{true};
-  sim::RunOptions part;
-  part.output = dir / "resumed.h5";
-  part.provenance = provenance_for("a");
-  part.stop_requested = &stop;
-  ASSERT_EQ(sim::run_sample(c, bed, part), sim::RunOutcome::Interrupted);
+  sim::RunOptions part = interrupted_run(c, bed, dir / "resumed.h5", "a");
   EXPECT_FALSE(std::filesystem::exists(part.output));
   EXPECT_TRUE(std::filesystem::exists(sim::checkpoint_path(part)));
-  stop = false;
   part.resume = true;
   ASSERT_EQ(sim::run_sample(c, bed, part), sim::RunOutcome::Completed);
   EXPECT_FALSE(std::filesystem::exists(sim::checkpoint_path(part)));
@@ -101,13 +108,7 @@ TEST(Run, ResumeRefusesADifferentConfiguration) {
   const auto c = small_config();
   const auto bed = sim::prepare_bed(c);
   const auto dir = temp_dir();
-  std::atomic<bool> stop{true};
-  sim::RunOptions part;
-  part.output = dir / "run.h5";
-  part.provenance = provenance_for("a");
-  part.stop_requested = &stop;
-  ASSERT_EQ(sim::run_sample(c, bed, part), sim::RunOutcome::Interrupted);
-  stop = false;
+  sim::RunOptions part = interrupted_run(c, bed, dir / "run.h5", "a");
   part.resume = true;
   part.provenance = provenance_for("b");
   EXPECT_THROW((void)sim::run_sample(c, bed, part), std::runtime_error);
@@ -118,12 +119,7 @@ TEST(Run, LaunchedGrainsStartAloftWithTheConfiguredVelocity) {
   const auto c = small_config();
   const auto bed = sim::prepare_bed(c);
   const auto dir = temp_dir();
-  std::atomic<bool> stop{true};
-  sim::RunOptions part;
-  part.output = dir / "run.h5";
-  part.provenance = provenance_for("a");
-  part.stop_requested = &stop;
-  ASSERT_EQ(sim::run_sample(c, bed, part), sim::RunOutcome::Interrupted);
+  const sim::RunOptions part = interrupted_run(c, bed, dir / "run.h5", "a");
   const auto f = io::H5File::open_read(sim::checkpoint_path(part));
   // At t = 0 (first sample) the launched grains are aloft: M counts them.
   const auto grains = f.read_vector("/timeseries/grains_above_bed");
