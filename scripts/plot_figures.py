@@ -53,7 +53,10 @@ def figure1(folder, fits, point):
     ax.set_ylabel("normalised value [-]")
     ax.set_title(rf"$u_*$ = {point['shear_velocity']:.2f} m/s, {fits['samples']} samples, "
                  f"'above the bed' = {sel}", fontsize=9)
-    ax.set_ylim(0, 1.6)
+    # The launched grains are fast while M is still small, so V/V_s starts far above 1;
+    # show that start without letting it flatten the approach to saturation.
+    top = np.nanmax(np.concatenate([m / ms, v / vs, q / qs]))
+    ax.set_ylim(0, min(3.0, max(1.6, 1.05 * top)))
     ax.legend(loc="lower right")
     fig.tight_layout()
     for ext in ("png", "pdf"):
