@@ -13,3 +13,16 @@ add_test(NAME integration.kill_and_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_kill_and_resume.sh $<TARGET_FILE:saltation>
                  ${CMAKE_BINARY_DIR}/kill-and-resume)
 set_tests_properties(integration.kill_and_resume PROPERTIES LABELS "integration;slow" TIMEOUT 600)
+
+# One test per case of `saltation regression` (apps/regression_cases.cpp): each computes its
+# case and compares it with reference_data/<case>.h5 on the tight and the physics tier. The
+# references are never regenerated here (that is `saltation regression --update`).
+set(SALTATION_REGRESSION_CASES binary_collision wall_bounce periodic_box wind_profile saltation_run
+    mini_ensemble)
+foreach(case IN LISTS SALTATION_REGRESSION_CASES)
+  add_test(NAME regression.${case}
+           COMMAND saltation regression --case ${case}
+                   --reference-dir ${PROJECT_SOURCE_DIR}/reference_data
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/regression-output)
+  set_tests_properties(regression.${case} PROPERTIES LABELS regression TIMEOUT 300)
+endforeach()

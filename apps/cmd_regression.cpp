@@ -1,0 +1,382 @@
+// `saltation regression`: computes the regression cases (regression_cases.cpp) and compares
+// each with reference_data/<case>.h5 on the tight and the physics tier (issue 7).
+// `--update` is the one explicit way to regenerate the references; it records provenance
+// in every reference file and in reference_data/README.md. CI never passes it.
+// Exit status: 0 both tiers pass for every case, 1 some tier failed, 2 a case could not be
+// computed or compared (e.g. a missing reference), or the options are invalid.
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app_support.hpp"
+#include "command_registry.hpp"
+#include "config_file.hpp"
+#include "io/h5_file.hpp"
+#include "regression_cases.hpp"
+#include "regression_compare.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace io = saltation::io;
+namespace rg = saltation::app::regression;
+
+constexpr int kExitFailed = 1;
+constexpr int kExitError = 2;
+constexpr const char* kProvenanceBegin = "<!-- provenance:begin (written by saltation regression --update) -->";
+constexpr const char* kProvenanceEnd = "<!-- provenance:end -->";
+
+struct RegressionArgs {
+  std::vector<std::string> cases;
+  bool update = false;
+  bool regenerate_inputs = false;
+  std::string reference_dir = std::string(SALTATION_SOURCE_DIR) + "/reference_data";
+  std::string out = "regression-output";
+  std::vector<std::string> overrides;
+  std::uint64_t jitter = 0;
+  bool list = false;
+  bool verbose = false;
+  bool json = false;
+};
+
+// `git describe` of the source tree now (the compiled-in commit is the one at configure
+// time, which can be older than the tree the references are made from).
+std::string git_commit_now() {
+  const std::string src = SALTATION_SOURCE_DIR;
+  auto run = [](const std::string& cmd) {
+    std::string out;
+    if (FILE* p = popen(cmd.c_str(), "r")) {
+      std::array<char, 256> buf{};
+      while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+      if (pclose(p) != 0) return std::string();
+    }
+    while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+    return out;
+  };
+  std::string commit = run("git -C '" + src + "' rev-parse --short=12 HEAD 2>/dev/null");
+  if (commit.empty()) return SALTATION_GIT_COMMIT;
+  if (!run("git -C '" + src + "' status --porcelain --untracked-files=no 2>/dev/null").empty()) commit += "-dirty";
+  return commit;
+}
+
+saltation::sim::SimulationConfig config_for(const std::vector<std::string>& settings,
+                                            const std::vector<std::string>& overrides, const std::string& what) {
+  std::vector<std::string> all = settings;
+  all.insert(all.end(), overrides.begin(), overrides.end());
+  return saltation::app::parse_config("", what, all);
+}
+
+saltation::sim::Provenance provenance_for(const saltation::sim::SimulationConfig& config, bool update) {
+  saltation::sim::Provenance p = saltation::app::make_provenance(config);
+  if (update) p.git_commit = git_commit_now();
+  return p;
+}
+
+const rg::RegressionCase& find_case(const std::string& name) {
+  for (const auto& c : rg::all_cases())
+    if (c.name == name) return c;
+  std::string known;
+  for (const auto& c : rg::all_cases()) known += (known.empty() ? "" : ", ") + c.name;
+  throw std::invalid_argument(fmt::format("--case '{}': no such case (known: {})", name, known));
+}
+
+void ensure_inputs(const fs::path& inputs_dir, bool regenerate, bool update) {
+  for (const auto& input : rg::stored_inputs()) {
+    const fs::path path = inputs_dir / input.file;
+    if (fs::exists(path) && !regenerate) continue;
+    if (!update)
+      throw std::runtime_error(fmt::format("stored input {} is missing: run `saltation regression --update` "
+                                           "(it creates missing inputs) or restore it from git",
+                                           path.string()));
+    fs::create_directories(inputs_dir);
+    const auto config = config_for(input.settings, {}, input.file);
+    input.create(config, provenance_for(config, true), path);
+    fmt::print(stderr, "regression: wrote input {}\n", path.string());
+  }
+}
+
+// ---- output ----
+
+std::string number(double x) {
+  if (x == 0.0) return "0";
+  if (std::isinf(x)) return "inf";
+  return fmt::format("{:.3e}", x);
+}
+
+std::string index_text(const io::DatasetDiff& d) {
+  if (d.max_abs_index.empty()) return "-";
+  std::string s = "[";
+  for (std::size_t i = 0; i < d.max_abs_index.size(); ++i) s += (i ? ", " : "") + std::to_string(d.max_abs_index[i]);
+  s += "]";
+  if (d.time_at_max_abs) s += fmt::format(" t={:.6g} s", *d.time_at_max_abs);
+  return s;
+}
+
+bool numeric(const io::DatasetDiff& d) {
+  return !d.is_text && (d.status == io::DiffStatus::equal || d.status == io::DiffStatus::within_tolerance ||
+                        d.status == io::DiffStatus::exceeds_tolerance);
+}
+
+std::string status_text(const io::DatasetDiff& d) {
+  std::string s = io::to_string(d.status);
+  if (d.status == io::DiffStatus::exceeds_tolerance)
+    s = fmt::format("EXCEEDS ({} of {})", d.count_exceeding, d.element_count);
+  if (d.status != io::DiffStatus::equal && d.is_config) s += " (configuration)";
+  else if (d.status != io::DiffStatus::equal && d.informational) s += " (info)";
+  return s;
+}
+
+// The per-curve table of a case: every entry that differs from the reference in any way
+// (all with --verbose), with its status on both tiers and the physics tolerance.
+void print_table(const rg::TierResult& tight, const rg::TierResult& physics, bool verbose) {
+  std::map<std::string, const rg::TierEntry*> physics_of;
+  for (const auto& e : physics.entries) physics_of[e.diff.path] = &e;
+  std::vector<std::pair<const rg::TierEntry*, const rg::TierEntry*>> rows;
+  for (const auto& e : tight.entries) {
+    const auto it = physics_of.find(e.diff.path);
+    const rg::TierEntry* p = it == physics_of.end() ? nullptr : it->second;
+    const bool shown_info = e.diff.informational && !e.diff.fails;
+    if (verbose || (e.diff.status != io::DiffStatus::equal && !shown_info)) rows.emplace_back(&e, p);
+  }
+  if (rows.empty()) return;
+  std::size_t w = 7, ww = 15, wt = 14;
+  std::vector<std::string> tolerances;
+  for (const auto& [t, p] : rows) {
+    w = std::max(w, t->diff.path.size());
+    ww = std::max(ww, index_text(t->diff).size());
+    tolerances.push_back(p ? fmt::format("{} + {}|B|", number(p->atol), number(p->rtol)) : "-");
+    wt = std::max(wt, tolerances.back().size());
+  }
+  fmt::print("    {:<{}}  {:>10}  {:<{}}  {:>10}  {:<22}  {:<{}}  {}\n", "dataset", w, "max |A-B|", "where (max abs)",
+             ww, "max rel", "tight (rtol 1e-12)", "physics tolerance", wt, "physics");
+  fmt::print("    {}\n", std::string(w + ww + wt + 78, '-'));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& d = rows[i].first->diff;
+    const bool num = numeric(d);
+    fmt::print("    {:<{}}  {:>10}  {:<{}}  {:>10}  {:<22}  {:<{}}  {}\n", d.path, w, num ? number(d.max_abs) : "-",
+               num ? index_text(d) : "-", ww, num ? number(d.max_rel) : "-", status_text(d), tolerances[i], wt,
+               rows[i].second ? status_text(rows[i].second->diff) : "-");
+    if (d.status == io::DiffStatus::text_differs && !d.is_config)
+      for (std::size_t k = 0; k < std::min<std::size_t>(d.differing_lines.size(), 6); ++k)
+        fmt::print("        {}\n", d.differing_lines[k]);
+  }
+}
+
+nlohmann::json tier_json(const rg::TierResult& t) {
+  nlohmann::json entries = nlohmann::json::array();
+  for (const auto& e : t.entries) {
+    const auto& d = e.diff;
+    nlohmann::json j{{"path", d.path},       {"status", io::to_string(d.status)}, {"fails", d.fails},
+                     {"max_abs", d.max_abs}, {"max_abs_index", d.max_abs_index},  {"max_rel", d.max_rel},
+                     {"count_exceeding", d.count_exceeding}, {"element_count", d.element_count},
+                     {"atol", e.atol},       {"rtol", e.rtol},                     {"rule", e.rule}};
+    j["time_at_max_abs"] = d.time_at_max_abs ? nlohmann::json(*d.time_at_max_abs) : nlohmann::json(nullptr);
+    entries.push_back(std::move(j));
+  }
+  return {{"tier", t.tier},
+          {"passed", t.passed},
+          {"failure_count", t.failure_count()},
+          {"configurations_differ", t.configurations_differ},
+          {"config_diff", t.config_diff},
+          {"entries", entries}};
+}
+
+// ---- provenance table of reference_data/README.md ----
+
+std::string attribute_or(const io::H5File& f, const std::string& name) {
+  return f.has_attribute("/provenance", name) ? f.attribute_string("/provenance", name) : "?";
+}
+
+void write_readme_provenance(const fs::path& reference_dir) {
+  std::ostringstream table;
+  table << kProvenanceBegin << "\n\n";
+  table << "| file | git commit | generated (UTC) | compiler | build type | flags |\n";
+  table << "|---|---|---|---|---|---|\n";
+  auto row = [&](const fs::path& file) {
+    if (!fs::exists(file)) return;
+    const io::H5File f = io::H5File::open_read(file);
+    table << fmt::format("| `{}` | {} | {} | {} | {} | `{}` |\n", fs::relative(file, reference_dir).string(),
+                         attribute_or(f, "git_commit"), attribute_or(f, "start_time"), attribute_or(f, "compiler"),
+                         attribute_or(f, "build_type"), attribute_or(f, "compile_flags"));
+  };
+  for (const auto& c : rg::all_cases()) row(reference_dir / (c.name + ".h5"));
+  for (const auto& i : rg::stored_inputs()) row(reference_dir / "inputs" / i.file);
+  table << "\n" << kProvenanceEnd;
+
+  const fs::path readme = reference_dir / "README.md";
+  std::string text;
+  if (std::ifstream in(readme); in) {
+    std::ostringstream s;
+    s << in.rdbuf();
+    text = s.str();
+  }
+  const auto begin = text.find(kProvenanceBegin);
+  const auto end = text.find(kProvenanceEnd);
+  if (begin != std::string::npos && end != std::string::npos && end > begin)
+    text.replace(begin, end + std::string(kProvenanceEnd).size() - begin, table.str());
+  else
+    text += "\n## Provenance of the stored files\n\n" + table.str() + "\n";
+  const fs::path tmp = readme.string() + ".partial";
+  {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
+  }
+  fs::rename(tmp, readme);
+}
+
+// ---- running ----
+
+struct CaseOutcome {
+  std::string name;
+  double seconds = 0.0;
+  std::string error;
+  rg::TierResult tight, physics;
+  [[nodiscard]] bool passed() const { return error.empty() && tight.passed && physics.passed; }
+};
+
+CaseOutcome run_case(const rg::RegressionCase& c, const RegressionArgs& args) {
+  CaseOutcome outcome;
+  outcome.name = c.name;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    const fs::path ref_dir = args.reference_dir;
+    rg::CaseContext ctx{.config = config_for(c.settings, args.overrides, c.name),
+                        .provenance = {},
+                        .inputs_dir = ref_dir / "inputs",
+                        .work_dir = fs::path(args.out) / c.name,
+                        .jitter = args.jitter};
+    ctx.provenance = provenance_for(ctx.config, args.update);
+    fs::remove_all(ctx.work_dir);
+    fs::create_directories(ctx.work_dir);
+    const fs::path result = fs::path(args.out) / (c.name + ".h5");
+    c.compute(ctx, result);
+    const fs::path reference = ref_dir / (c.name + ".h5");
+    if (args.update) {
+      const fs::path tmp = reference.string() + ".partial";
+      fs::copy_file(result, tmp, fs::copy_options::overwrite_existing);
+      fs::rename(tmp, reference);
+    } else {
+      if (!fs::exists(reference))
+        throw std::runtime_error(fmt::format("reference {} is missing (create it with `saltation regression "
+                                             "--update --case {}`)", reference.string(), c.name));
+      outcome.tight = rg::compare_tight(result, reference);
+      outcome.physics = rg::compare_physics(result, reference, c.physics);
+    }
+  } catch (const std::exception& e) {
+    outcome.error = e.what();
+  }
+  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return outcome;
+}
+
+void run_regression(RegressionArgs args) {
+  if (args.list) {
+    for (const auto& c : rg::all_cases()) fmt::print("{:<18} {}\n", c.name, c.description);
+    return;
+  }
+  if (args.update && (!args.overrides.empty() || args.jitter != 0)) {
+    fmt::print(stderr, "saltation regression: --update makes the references from the defaults; "
+                       "it cannot be combined with --set or --jitter\n");
+    throw CLI::RuntimeError(kExitError);
+  }
+  std::vector<const rg::RegressionCase*> selected;
+  try {
+    if (args.cases.empty())
+      for (const auto& c : rg::all_cases()) selected.push_back(&c);
+    for (const auto& name : args.cases) selected.push_back(&find_case(name));
+    ensure_inputs(fs::path(args.reference_dir) / "inputs", args.regenerate_inputs, args.update);
+    fs::create_directories(args.out);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "saltation regression: {}\n", e.what());
+    throw CLI::RuntimeError(kExitError);
+  }
+
+  std::vector<CaseOutcome> outcomes;
+  for (const auto* c : selected) {
+    outcomes.push_back(run_case(*c, args));
+    const CaseOutcome& o = outcomes.back();
+    if (args.json) continue;
+    if (!o.error.empty()) {
+      fmt::print("{:<18} ERROR ({:.1f} s): {}\n", o.name, o.seconds, o.error);
+    } else if (args.update) {
+      fmt::print("{:<18} reference written ({:.1f} s)\n", o.name, o.seconds);
+    } else {
+      fmt::print("{:<18} tight {}  physics {}  ({:.1f} s)\n", o.name, o.tight.passed ? "PASS" : "FAIL",
+                 o.physics.passed ? "PASS" : "FAIL", o.seconds);
+      if (o.tight.configurations_differ) {
+        fmt::print("  *** CONFIGURATIONS DIFFER *** ('-' lines are this run's, '+' the reference's)\n");
+        for (const auto& line : o.tight.config_diff) fmt::print("      {}\n", line);
+      }
+      if (!o.tight.passed || !o.physics.passed || args.verbose) {
+        fmt::print("  tight tier {} ({} of {} entries past tolerance), physics tier {} ({} past tolerance)\n",
+                   o.tight.passed ? "passed" : "FAILED", o.tight.failure_count(), o.tight.entries.size(),
+                   o.physics.passed ? "passed" : "FAILED", o.physics.failure_count());
+        print_table(o.tight, o.physics, args.verbose);
+      }
+    }
+  }
+  if (args.update) write_readme_provenance(args.reference_dir);
+
+  const bool error = std::any_of(outcomes.begin(), outcomes.end(), [](const auto& o) { return !o.error.empty(); });
+  const bool failed = std::any_of(outcomes.begin(), outcomes.end(), [](const auto& o) { return !o.passed(); });
+  if (args.json) {
+    nlohmann::json cases = nlohmann::json::array();
+    for (const auto& o : outcomes) {
+      nlohmann::json j{{"case", o.name}, {"seconds", o.seconds}, {"passed", o.passed()}};
+      if (!o.error.empty()) j["error"] = o.error;
+      if (o.error.empty() && !args.update) {
+        j["tight"] = tier_json(o.tight);
+        j["physics"] = tier_json(o.physics);
+      }
+      cases.push_back(std::move(j));
+    }
+    fmt::print("{}\n", nlohmann::json{{"reference_dir", args.reference_dir}, {"update", args.update},
+                                      {"passed", !failed}, {"cases", cases}}
+                           .dump(2));
+  } else if (!args.update) {
+    const auto n_failed = std::count_if(outcomes.begin(), outcomes.end(), [](const auto& o) { return !o.passed(); });
+    fmt::print("result: {} ({} of {} cases failed)\n", failed ? "FAILED" : "PASSED", n_failed, outcomes.size());
+  }
+  std::fflush(stdout);
+  if (error) throw CLI::RuntimeError(kExitError);
+  if (failed && !args.update) throw CLI::RuntimeError(kExitFailed);
+}
+
+void register_regression(CLI::App& parent) {
+  auto* cmd = parent.add_subcommand(
+      "regression", "Run the regression cases and compare them with reference_data/ on a tight and a physics tier");
+  auto args = std::make_shared<RegressionArgs>();
+  cmd->add_option("--case", args->cases, "Run only this case (repeatable; see --list)");
+  cmd->add_flag("--update", args->update,
+                "Regenerate the references from the defaults and record provenance (never in CI)");
+  cmd->add_flag("--regenerate-inputs", args->regenerate_inputs,
+                "With --update: also remake the stored inputs (small bed, synthetic curve)");
+  cmd->add_option("--reference-dir", args->reference_dir, "Folder of the references")->capture_default_str();
+  cmd->add_option("-o,--out", args->out, "Folder for the computed results")->capture_default_str();
+  cmd->add_option("--set", args->overrides,
+                  "Override a configuration key in every case, e.g. --set contact.stiffness=1.000001");
+  cmd->add_option("--jitter", args->jitter,
+                  "Perturb each case's initial state by a few ulps from this stream (measures how far "
+                  "round-off-level changes carry; 0 = off)");
+  cmd->add_flag("--list", args->list, "List the cases");
+  cmd->add_flag("-v,--verbose", args->verbose, "Show every compared entry");
+  cmd->add_flag("--json", args->json, "Print the results as JSON");
+  cmd->callback([args] { run_regression(*args); });
+}
+
+const saltation::app::CommandRegistration reg{"regression", register_regression};
+
+}  // namespace

@@ -1,0 +1,42 @@
+#pragma once
+// The two comparison tiers of a regression case (issue 7), both built on io::compare_files:
+//  - tight: every number within kTightRelative of the reference (and exact where the
+//    reference is zero): flags any change of the numbers;
+//  - physics: per-dataset tolerances (the case's ToleranceRules, first match wins; datasets
+//    no rule names must be bit-identical), which survive intended numerical changes.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "io/file_diff.hpp"
+#include "regression_cases.hpp"
+
+namespace saltation::app::regression {
+
+/// Tight tier: relative 1e-12 is ~5000 ulps, so it passes only when the numbers are those
+/// of the reference up to the last few digits; atol 0 keeps exact zeros exact.
+inline constexpr double kTightRelative = 1e-12;
+
+/// One compared entry with the tolerance it was held to.
+struct TierEntry {
+  io::DatasetDiff diff;
+  double atol = 0.0;       ///< [dataset units]
+  double rtol = 0.0;       ///< [-]
+  std::string rule;        ///< the physics rule's prefix ("exact" if none), or "tight"
+};
+
+struct TierResult {
+  std::string tier;                 ///< "tight" or "physics"
+  bool passed = false;
+  std::vector<TierEntry> entries;   ///< every compared entry, sorted by path
+  bool configurations_differ = false;
+  std::vector<std::string> config_diff;
+  [[nodiscard]] std::size_t failure_count() const;
+};
+
+[[nodiscard]] TierResult compare_tight(const std::filesystem::path& result, const std::filesystem::path& reference);
+
+[[nodiscard]] TierResult compare_physics(const std::filesystem::path& result, const std::filesystem::path& reference,
+                                         const std::vector<ToleranceRule>& rules);
+
+}  // namespace saltation::app::regression
