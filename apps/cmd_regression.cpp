@@ -196,7 +196,10 @@ nlohmann::json tier_json(const rg::TierResult& t) {
 // ---- provenance table of reference_data/README.md ----
 
 std::string attribute_or(const io::H5File& f, const std::string& name) {
-  return f.has_attribute("/provenance", name) ? f.attribute_string("/provenance", name) : "?";
+  if (!f.has_attribute("/provenance", name)) return "?";
+  std::string value = f.attribute_string("/provenance", name);
+  value.erase(0, value.find_first_not_of(' '));  // flags start with a space when CMAKE_CXX_FLAGS is empty
+  return value;
 }
 
 void write_readme_provenance(const fs::path& reference_dir) {
