@@ -489,17 +489,17 @@ const std::vector<RegressionCase>& all_cases() {
                   {"/trajectory/velocity", 1e-10, 0.0, "m/s; jitter 2.9e-14 m/s"},
                   {"/trajectory/momentum", 1e-20, 0.0, "kg m/s, 1e-12 of a grain's; jitter 1.7e-23"},
                   {"/trajectory/overlap", 1e-15, 0.0, "m, 1e-10 of the peak overlap; jitter 2.9e-18 m"},
-                  {"/trajectory/energy", 1e-22, 1e-10, "J; jitter 1.5e-14 rel"}}});
+                  {"/trajectory/energy", 1e-22, 1e-10, "J; jitter 2.4e-14 rel"}}});
     c.push_back({"wall_bounce", "one grain thrown at the wall under gravity, 0.04 s", {},
                  compute_wall_bounce,
                  {{"/trajectory/position", 1e-12, 0.0, "m; jitter 2.2e-17 m, 8700 steps"},
-                  {"/trajectory/velocity", 1e-10, 0.0, "m/s; jitter 2.1e-15 m/s"},
+                  {"/trajectory/velocity", 1e-10, 0.0, "m/s; jitter 3.9e-15 m/s"},
                   {"/trajectory/wall_overlap", 1e-14, 0.0, "m; jitter 3.3e-19 m"},
-                  {"/trajectory/energy", 1e-22, 1e-9, "J; jitter 3.9e-15 rel"}}});
+                  {"/trajectory/energy", 1e-22, 1e-9, "J; jitter 8.4e-15 rel"}}});
     c.push_back({"periodic_box", "100 grains with random velocities in a 10 d x 10 d periodic box, 400 steps",
                  {}, compute_periodic_box,
-                 {{"/positions", 1e-11, 0.0, "m; jitter grows 2e-18 -> 1.1e-16 m over 400 steps (many-body)"},
-                  {"/final_state/velocity", 1e-8, 0.0, "m/s; jitter 4.9e-13 m/s"},
+                 {{"/positions", 1e-11, 0.0, "m; jitter grows 2e-18 -> 1.2e-16 m over 400 steps (many-body)"},
+                  {"/final_state/velocity", 1e-8, 0.0, "m/s; jitter 4.4e-13 m/s"},
                   {"/energy/kinetic", 0.0, 1e-9, "jitter 7.5e-15 rel"},
                   {"/energy/potential", 0.0, 1e-11, "jitter 8.9e-16 rel"},
                   {"/energy/elastic", 1e-17, 1e-8, "J; jitter 1.4e-21 J"}}});
