@@ -156,7 +156,7 @@ void print_table(const rg::TierResult& tight, const rg::TierResult& physics, boo
   for (const auto& [t, p] : rows) {
     w = std::max(w, t->diff.path.size());
     ww = std::max(ww, index_text(t->diff).size());
-    tolerances.push_back(p ? fmt::format("{} + {}|B|", number(p->atol), number(p->rtol)) : "-");
+    tolerances.push_back(p && numeric(p->diff) ? fmt::format("{} + {}|B|", number(p->atol), number(p->rtol)) : "-");
     wt = std::max(wt, tolerances.back().size());
   }
   fmt::print("    {:<{}}  {:>10}  {:<{}}  {:>10}  {:<22}  {:<{}}  {}\n", "dataset", w, "max |A-B|", "where (max abs)",

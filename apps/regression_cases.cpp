@@ -467,6 +467,10 @@ std::vector<ToleranceRule> run_rules() {
     r.push_back({g + "V_wind", g == "/timeseries_std/" ? 0.3 : 0.0, 0.3, grains});
     r.push_back({g + "grains_wind", 3.0, 0.0, grains});
     r.push_back({g + "Mvx2_wind", 1e-12, 1e-8, "resting grains carry no x-momentum; measured 2.6e-11 rel"});
+    // Solver work, not physics: how many sweeps the root find takes to reach wind.tolerance
+    // and when the Verlet list is rebuilt depend on the path round-off takes.
+    r.push_back({g + "wind_sweeps", 2.0, 0.5, "root-finder sweeps per step: path-dependent work count"});
+    r.push_back({g + "neighbor_rebuilds", 2.0, 0.0, "Verlet rebuilds per sample interval: work count"});
   }
   r.push_back({"/final_state/force", 1e-15, 1e-8,
                "1e-8 m g: resting grains' net forces are round-off of cancelling contacts (measured 5e-19 N)"});
