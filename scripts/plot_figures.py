@@ -76,11 +76,16 @@ def figure2(folder, fits):
     fig, ax = plt.subplots(figsize=(6.0, 4.5))
     ax.errorbar(u / ut, 1e3 * ls, yerr=1e3 * np.vstack([ls - lo, hi - ls]), fmt="ko", capsize=3,
                 label="DEM, 95 % fit interval")
-    if all(b and b.get("status") == "ok" for b in boot) and boot:
-        blo = np.array([b["low"] for b in boot])
-        bhi = np.array([b["high"] for b in boot])
-        ax.errorbar(u / ut * 1.01, 1e3 * ls, yerr=1e3 * np.vstack([ls - blo, bhi - ls]), fmt="none",
-                    ecolor="0.6", capsize=2, label="95 % bootstrap over samples")
+    has_boot = np.array([bool(b) and b.get("status") == "ok" for b in boot])
+    if has_boot.any():
+        blo = np.array([b["low"] if ok else np.nan for b, ok in zip(boot, has_boot)])
+        bhi = np.array([b["high"] if ok else np.nan for b, ok in zip(boot, has_boot)])
+        k = has_boot
+        ax.errorbar(u[k] / ut * 1.01, 1e3 * ls[k], yerr=1e3 * np.vstack([ls[k] - blo[k], bhi[k] - ls[k]]),
+                    fmt="none", ecolor="0.6", capsize=2, label="95 % bootstrap over samples")
+    # A fit on a nearly flat curve can have an interval many orders wider than L_s; keep the
+    # axis on the values (such bars run off the axes) rather than on that interval.
+    ax.set_ylim(0, 1.3e3 * np.nanmax(np.where(hi < 3 * ls.max(), hi, ls)))
     uu = np.linspace(4 * ut, max(u.max(), 4 * ut) * 1.02, 100) if np.isfinite(ut) else u
     if sweep.get("a") and sweep.get("b"):
         a, b = sweep["a"]["value"], sweep["b"]["value"]
@@ -91,8 +96,8 @@ def figure2(folder, fits):
         ax.plot(uu / ut, 1e3 * c * uu ** 2 / G, "k:", label=rf"$L_s = c u_*^2/g$, c = {c:.2f}")
     ax.set_xlabel(r"$u_*/u_t$ [-]" + (f"  ($u_t$ = {ut:.3f} m/s)" if np.isfinite(ut) else ""))
     ax.set_ylabel(r"saturation length $L_s$ [mm]")
-    ax.legend(loc="upper left", fontsize=8)
-    inset = fig.add_axes([0.62, 0.2, 0.32, 0.3])
+    ax.legend(loc="lower right", fontsize=8)
+    inset = fig.add_axes([0.22, 0.5, 0.3, 0.32])  # upper left: the data rise to the right
     vs = np.array([p["V_s"]["value"] for p in pts])
     inset.errorbar(vs ** 2 / G * 1e3, 1e3 * ls, yerr=1e3 * np.vstack([ls - lo, hi - ls]), fmt="ko", ms=3)
     if sweep.get("alpha"):
@@ -100,6 +105,7 @@ def figure2(folder, fits):
         xx = np.linspace(0, (vs ** 2 / G).max() * 1.05, 50)
         inset.plot(xx * 1e3, 1e3 * al * xx, "k-", lw=0.8, label=rf"$\alpha$ = {al:.2f}")
         inset.legend(fontsize=7, loc="upper left")
+    inset.set_ylim(ax.get_ylim())
     inset.set_xlabel(r"$V_s^2/g$ [mm]", fontsize=7)
     inset.set_ylabel(r"$L_s$ [mm]", fontsize=7)
     inset.tick_params(labelsize=7)
