@@ -313,10 +313,10 @@ sim::SimulationConfig parse_config(std::string_view toml_text, std::string_view 
                                    "quotes, e.g. wind.coupling=\"root-find\"", o, e.description()));
     }
   }
-  if (errors.empty()) {
-    const auto problems = sim::validate(config);
-    errors.insert(errors.end(), problems.begin(), problems.end());
-  }
+  // Range checks too, even after type errors: keys that failed to parse keep their defaults,
+  // so what validate() reports is about the keys that did parse, and every problem shows at once.
+  const auto problems = sim::validate(config);
+  errors.insert(errors.end(), problems.begin(), problems.end());
   if (!errors.empty()) {
     std::string message = fmt::format("{}: invalid configuration ({} problem{}):", source, errors.size(),
                                       errors.size() == 1 ? "" : "s");
