@@ -356,14 +356,7 @@ void compute_mini_ensemble(const CaseContext& ctx, const fs::path& out) {
   io::H5File f = io::H5File::create(out);
   const io::H5File in = io::H5File::open_read(reduced);
   copy_tree(in, f, "/");
-  // The reducer records the configuration and commit only; complete the provenance that
-  // --update reports (what the reducer wrote is kept).
-  const std::vector<std::pair<const char*, std::string>> provenance{
-      {"version", ctx.provenance.version},         {"git_commit", ctx.provenance.git_commit},
-      {"compiler", ctx.provenance.compiler},       {"build_type", ctx.provenance.build_type},
-      {"compile_flags", ctx.provenance.compile_flags}, {"start_time", ctx.provenance.start_time}};
-  for (const auto& [name, value] : provenance)
-    if (!f.has_attribute("/provenance", name)) f.set_attribute("/provenance", name, value);
+  // The reducer wrote the full provenance (sim::write_provenance).
   f.set_attribute("/", "regression_case", "mini_ensemble");
 
   // The ensemble's own fit: 0.02 s is far too short to saturate, so a status is expected.

@@ -1,5 +1,7 @@
 #include "regression_h5.hpp"
 
+#include "sim/provenance_file.hpp"
+
 #include <algorithm>
 #include <fmt/core.h>
 #include <stdexcept>
@@ -50,16 +52,8 @@ void list_below(const io::H5File& file, const std::string& path, std::vector<std
 }  // namespace
 
 void write_case_provenance(io::H5File& f, const std::string& case_name, const sim::Provenance& p) {
-  f.create_group("/provenance");
   f.set_attribute("/", "regression_case", case_name);
-  f.write_string("/provenance/config", p.config_toml);
-  f.set_attribute("/provenance", "version", p.version);
-  f.set_attribute("/provenance", "git_commit", p.git_commit);
-  f.set_attribute("/provenance", "compiler", p.compiler);
-  f.set_attribute("/provenance", "build_type", p.build_type);
-  f.set_attribute("/provenance", "compile_flags", p.compile_flags);
-  f.set_attribute("/provenance", "command_line", p.command_line);
-  f.set_attribute("/provenance", "start_time", p.start_time);
+  sim::write_provenance(f, p);
 }
 
 void copy_tree(const io::H5File& from, io::H5File& to, const std::string& group) {

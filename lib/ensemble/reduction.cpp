@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "io/h5_file.hpp"
+#include "sim/provenance_file.hpp"
 
 namespace saltation::ensemble {
 namespace {
@@ -42,11 +43,7 @@ void reduce_samples(const std::vector<std::filesystem::path>& sample_files,
   out.set_attribute("/", "kind", "saltation-ensemble");
   out.set_attribute("/", "format_version", std::int64_t{1});
   out.set_attribute("/", "samples", static_cast<std::int64_t>(n));
-  out.write_string("/provenance/config", provenance.config_toml);
-  out.set_attribute("/provenance", "version", provenance.version);
-  out.set_attribute("/provenance", "git_commit", provenance.git_commit);
-  out.set_attribute("/provenance", "compiler", provenance.compiler);
-  out.set_attribute("/provenance", "command_line", provenance.command_line);
+  sim::write_provenance(out, provenance);
   std::string sources;
   for (const auto& p : sample_files) sources += p.filename().string() + "\n";
   out.write_string("/provenance/sample_files", sources);

@@ -2,5 +2,5 @@ saltation_add_component(sim
   SOURCES config.cpp simulation.cpp measurements.cpp placement.cpp launch.cpp bed_preparation.cpp
           recorder.cpp run_files.cpp run.cpp
   PUBLIC_DEPS saltation::core saltation::contact saltation::neighbor saltation::integrate
-              saltation::wind
-  PRIVATE_DEPS saltation::io fmt::fmt)
+              saltation::wind saltation::io
+  PRIVATE_DEPS fmt::fmt)

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "io/h5_file.hpp"
+#include "sim/provenance_file.hpp"
 #include "io/snapshots.hpp"
 
 namespace saltation::sim {
@@ -17,19 +18,10 @@ constexpr const char* kCheckpointKind = "saltation-checkpoint";
 constexpr const char* kRunKind = "saltation-run";
 constexpr std::int64_t kFormatVersion = 1;
 
-void write_provenance(io::H5File& f, const Provenance& p, const char* kind) {
-  f.create_group("/provenance");
+void write_file_header(io::H5File& f, const Provenance& p, const char* kind) {
   f.set_attribute("/", "kind", kind);
   f.set_attribute("/", "format_version", kFormatVersion);
-  f.write_string("/provenance/config", p.config_toml);
-  f.set_attribute("/provenance", "version", p.version);
-  f.set_attribute("/provenance", "git_commit", p.git_commit);
-  f.set_attribute("/provenance", "compiler", p.compiler);
-  f.set_attribute("/provenance", "build_type", p.build_type);
-  f.set_attribute("/provenance", "compile_flags", p.compile_flags);
-  f.set_attribute("/provenance", "command_line", p.command_line);
-  f.set_attribute("/provenance", "start_time", p.start_time);
-  f.set_attribute("/provenance", "end_time", p.end_time);
+  write_provenance(f, p);
 }
 
 void require_kind(const io::H5File& f, const std::filesystem::path& path, const char* kind) {
@@ -175,6 +167,19 @@ std::string join_names(const std::vector<std::string>& names) {
 
 }  // namespace
 
+void write_provenance(io::H5File& f, const Provenance& p) {
+  f.create_group("/provenance");
+  f.write_string("/provenance/config", p.config_toml);
+  f.set_attribute("/provenance", "version", p.version);
+  f.set_attribute("/provenance", "git_commit", p.git_commit);
+  f.set_attribute("/provenance", "compiler", p.compiler);
+  f.set_attribute("/provenance", "build_type", p.build_type);
+  f.set_attribute("/provenance", "compile_flags", p.compile_flags);
+  f.set_attribute("/provenance", "command_line", p.command_line);
+  f.set_attribute("/provenance", "start_time", p.start_time);
+  f.set_attribute("/provenance", "end_time", p.end_time);
+}
+
 std::string utc_now() {
   const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm tm{};
@@ -186,7 +191,7 @@ std::string utc_now() {
 
 void save_bed(const std::filesystem::path& path, const PreparedBed& bed, const Provenance& provenance) {
   io::H5File f = io::H5File::create(path);
-  write_provenance(f, provenance, kBedKind);
+  write_file_header(f, provenance, kBedKind);
   write_state(f, "/bed", bed.state);
   f.set_attribute("/bed", "settle_time", bed.settle_time);
   f.set_attribute("/bed", "kinetic_energy_ratio", bed.kinetic_energy_ratio);
@@ -208,7 +213,7 @@ PreparedBed load_bed(const std::filesystem::path& path) {
 void save_checkpoint(const std::filesystem::path& path, const Simulation& sim, const Recorder& recorder,
                      const Provenance& provenance) {
   io::H5File f = io::H5File::create(path);
-  write_provenance(f, provenance, kCheckpointKind);
+  write_file_header(f, provenance, kCheckpointKind);
   write_state(f, "/checkpoint/state", sim.state());
   const ResumeState r = sim.resume_state();
   f.set_attribute("/checkpoint", "time", r.time);
@@ -246,7 +251,7 @@ Checkpoint load_checkpoint(const std::filesystem::path& path) {
 void write_run_output(const std::filesystem::path& path, const Simulation& sim,
                       const Recorder& recorder, const Provenance& provenance) {
   io::H5File f = io::H5File::create(path);
-  write_provenance(f, provenance, kRunKind);
+  write_file_header(f, provenance, kRunKind);
   write_series(f, "/timeseries", recorder.series());
   f.set_attribute("/timeseries", "order", join_names(recorder.series().names));
   write_profiles(f, recorder.profiles());
