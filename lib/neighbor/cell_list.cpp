@@ -1,42 +1,18 @@
 #include "neighbor/cell_list.hpp"
 
+#include "neighbor/grid_geometry.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
 namespace saltation::neighbor {
-namespace {
-
-int cells_along(double length, double min_cell_size, const char* axis) {
-  if (!(length > 0.0) || !std::isfinite(length))
-    throw std::invalid_argument(std::string("CellList: box length ") + axis + " = " +
-                                std::to_string(length) + " must be finite and > 0");
-  const double n = std::floor(length / min_cell_size);
-  // Cap the grid: a tiny cell size in a tall box would otherwise allocate without bound.
-  return static_cast<int>(std::clamp(n, 1.0, 1.0e6));
-}
-
-int clamp_cell(double c, int n) {
-  // Comparisons before the conversion so NaN or huge values cannot overflow the int.
-  if (!(c >= 0.0)) return 0;
-  if (c >= static_cast<double>(n)) return n - 1;
-  return static_cast<int>(c);
-}
-
-std::vector<int> unique_offsets(int n) {
-  // Offsets -1, 0, +1 reduced modulo n; with n <= 2 some coincide.
-  std::vector<int> out;
-  for (int d = -1; d <= 1; ++d) {
-    const int wrapped = ((d % n) + n) % n;
-    bool seen = false;
-    for (int o : out) seen = seen || (((o % n) + n) % n == wrapped);
-    if (!seen) out.push_back(d);
-  }
-  return out;
-}
-
-}  // namespace
+using grid::cells_along;
+using grid::clamp_cell;
+using grid::unique_offsets;
+using grid::wrap_cell;
 
 void CellList::build(const Eigen::Matrix3Xd& position, const core::PeriodicBox& box,
                      double min_cell_size) {
@@ -60,8 +36,13 @@ void CellList::build(const Eigen::Matrix3Xd& position, const core::PeriodicBox& 
   // Only the layers up to the highest grain are needed (the bed is a few cells deep in a
   // box hundreds of cells tall); grains above them would be clamped into the top one.
   int top = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    top = std::max(top, clamp_cell(position(2, static_cast<Eigen::Index>(i)) * inv_wz_, nz_));
+  top_z_ = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double z = position(2, static_cast<Eigen::Index>(i));
+    top = std::max(top, clamp_cell(z * inv_wz_, nz_));
+    top_z_ = std::max(top_z_, z);
+  }
+  cell_height_ = box.height / nz_;
   nz_ = top + 1;
   const auto cells = static_cast<std::size_t>(nx_) * ny_ * nz_;
   cell_of_.resize(n);
@@ -110,9 +91,6 @@ template <class Keep>
   }
 }
 
-// Periodic neighbour index for an offset of at most one cell.
-inline int wrap_cell(int c, int n) { return c < 0 ? c + n : (c >= n ? c - n : c); }
-
 }  // namespace
 
 void CellList::find_pairs(const Eigen::Matrix3Xd& position, const Eigen::VectorXd& radius,
@@ -130,13 +108,7 @@ void CellList::find_pairs(const Eigen::Matrix3Xd& position, const Eigen::VectorX
   const std::uint32_t* sorted = sorted_.data();
   auto any = [](std::uint32_t) { return true; };
   if (nx_ >= 3 && ny_ >= 3) {
-    // Half stencil: each cell with itself (k < l) and with the 13 cells "after" it, so
-    // every unordered pair of cells is visited once. Needs three distinct cells across x
-    // and y, or +1 and -1 would be the same cell.
-    static constexpr int forward[13][3] = {{1, 0, 0},  {-1, 1, 0}, {0, 1, 0},  {1, 1, 0},
-                                           {-1, -1, 1}, {0, -1, 1}, {1, -1, 1}, {-1, 0, 1},
-                                           {0, 0, 1},  {1, 0, 1},  {-1, 1, 1}, {0, 1, 1},
-                                           {1, 1, 1}};
+    // Half stencil: each cell with itself (k < l) and with the 13 cells after it.
     for (int iz = 0; iz < nz_; ++iz)
       for (int iy = 0; iy < ny_; ++iy)
         for (int ix = 0; ix < nx_; ++ix) {
@@ -146,7 +118,7 @@ void CellList::find_pairs(const Eigen::Matrix3Xd& position, const Eigen::VectorX
           for (std::uint32_t k = b; k < e; ++k) {
             const std::uint32_t i = sorted[k];
             scan_cell(i, sorted + k + 1, sorted + e, x, r, lx, ly, skin, any, out);
-            for (const auto& o : forward) {
+            for (const auto& o : grid::kForwardStencil) {
               const int jz = iz + o[2];
               if (jz >= nz_) continue;  // open in z: no images
               const int jx = wrap_cell(ix + o[0], nx_), jy = wrap_cell(iy + o[1], ny_);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/periodic_box.hpp"
+#include "neighbor/grid_geometry.hpp"
 #include "neighbor/pair_list.hpp"
 
 namespace saltation::neighbor {
@@ -34,7 +35,9 @@ class CellList {
 
   /// Calls visit(j) for every grain j binned (at build time) in the cell that contains the
   /// point p (wrapped in x, y; clamped in z like the binning) or in an adjacent cell: every
-  /// grain whose binned position is closer to p than the cell size is visited.
+  /// grain whose binned position is closer to p than the cell size is visited. A point a
+  /// full cell height above the highest binned grain visits none: that is where the grains
+  /// in the air are, and the top layer they would be clamped into is the bed's surface.
   template <class Visit>
   void for_each_near(const Eigen::Vector3d& p, const core::PeriodicBox& box, Visit&& visit) const;
   /// Number of grains in cell (ix, iy, iz).
@@ -45,6 +48,8 @@ class CellList {
 
   int nx_ = 0, ny_ = 0, nz_ = 0;
   double inv_wx_ = 0.0, inv_wy_ = 0.0, inv_wz_ = 0.0;  ///< cells per metre [1/m]
+  double cell_height_ = 0.0;                           ///< [m], >= the min cell size
+  double top_z_ = 0.0;                                 ///< highest binned grain [m]
   std::vector<std::uint32_t> cell_of_;                 ///< cell of grain i
   std::vector<std::uint32_t> cell_start_;              ///< CSR offsets into sorted_, size cells+1
   std::vector<std::uint32_t> sorted_;                  ///< grain indices ordered by cell
@@ -57,21 +62,17 @@ class CellList {
 template <class Visit>
 void CellList::for_each_near(const Eigen::Vector3d& p, const core::PeriodicBox& box,
                              Visit&& visit) const {
-  auto clamp = [](double c, int n) {
-    if (!(c >= 0.0)) return 0;
-    if (c >= static_cast<double>(n)) return n - 1;
-    return static_cast<int>(c);
-  };
-  const int ix = clamp(core::PeriodicBox::wrap_1d(p.x(), box.length_x) * inv_wx_, nx_);
-  const int iy = clamp(core::PeriodicBox::wrap_1d(p.y(), box.length_y) * inv_wy_, ny_);
-  const int iz = clamp(p.z() * inv_wz_, nz_);
+  if (p.z() - top_z_ >= cell_height_) return;
+  const int ix = grid::clamp_cell(core::PeriodicBox::wrap_1d(p.x(), box.length_x) * inv_wx_, nx_);
+  const int iy = grid::clamp_cell(core::PeriodicBox::wrap_1d(p.y(), box.length_y) * inv_wy_, ny_);
+  const int iz = grid::clamp_cell(p.z() * inv_wz_, nz_);
   for (int dz = -1; dz <= 1; ++dz) {
     const int cz = iz + dz;
     if (cz < 0 || cz >= nz_) continue;
     for (const int dy : dy_offsets_) {
-      const int cy = (iy + dy + ny_) % ny_;
+      const int cy = grid::wrap_cell(iy + dy, ny_);
       for (const int dx : dx_offsets_) {
-        const int cx = (ix + dx + nx_) % nx_;
+        const int cx = grid::wrap_cell(ix + dx, nx_);
         const auto c = static_cast<std::size_t>(cell_index(cx, cy, cz));
         for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) visit(sorted_[k]);
       }

@@ -20,13 +20,31 @@ void MoverAwareVerletList::build(const Eigen::Matrix3Xd& reference, const core::
   max_radius_ = state.size() > 0 ? state.radius.maxCoeff() : 0.0;
   reference_ = reference;
   cells_.build(reference_, box, 2.0 * max_radius_ + skin_);
-  cells_.find_pairs(reference_, state.radius, box, skin_, static_pairs_);
+  cells_.find_pairs(reference_, state.radius, box, skin_, pairs_);
+  static_size_ = pairs_.size();
+  // Each grain's static partners (CSR), so a mover's contact can be checked against them.
+  const std::size_t n = state.size();
+  partner_start_.assign(n + 1, 0);
+  for (std::size_t p = 0; p < static_size_; ++p) {
+    ++partner_start_[pairs_.first[p] + 1];
+    ++partner_start_[pairs_.second[p] + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) partner_start_[i + 1] += partner_start_[i];
+  partners_.resize(2 * static_size_);
+  cursor_.assign(partner_start_.begin(), partner_start_.end() - 1);
+  for (std::size_t p = 0; p < static_size_; ++p) {
+    partners_[cursor_[pairs_.first[p]]++] = pairs_.second[p];
+    partners_[cursor_[pairs_.second[p]]++] = pairs_.first[p];
+  }
+  mover_grid_.configure(box, 2.0 * max_radius_ + skin_);
   built_ = true;
   ++rebuild_count_;
-  pairs_are_static_ = false;
-  filtered_for_.clear();
-  filtered_size_ = 0;
-  pairs_.clear();
+}
+
+bool MoverAwareVerletList::is_static_pair(std::uint32_t i, std::uint32_t j) const {
+  for (std::uint32_t k = partner_start_[i]; k < partner_start_[i + 1]; ++k)
+    if (partners_[k] == j) return true;
+  return false;
 }
 
 bool MoverAwareVerletList::find_movers(const core::ParticleState& state, const core::PeriodicBox& box) {
@@ -51,28 +69,13 @@ bool MoverAwareVerletList::find_movers(const core::ParticleState& state, const c
 }
 
 void MoverAwareVerletList::assemble(const core::ParticleState& state, const core::PeriodicBox& box) {
-  if (movers_.empty()) {
-    if (!pairs_are_static_) pairs_ = static_pairs_;
-    pairs_are_static_ = true;
-    return;
-  }
-  pairs_are_static_ = false;
-  // The static pairs without movers head pairs_; they change only when the set of movers
-  // does, which is rare between builds (a grain that moved away rarely comes back).
-  if (movers_ != filtered_for_) {
-    pairs_.clear();
-    for (std::size_t p = 0; p < static_pairs_.size(); ++p) {
-      const auto a = static_pairs_.first[p], b = static_pairs_.second[p];
-      if (!is_mover_[a] && !is_mover_[b]) {
-        pairs_.first.push_back(a);
-        pairs_.second.push_back(b);
-      }
-    }
-    filtered_for_ = movers_;
-    filtered_size_ = pairs_.size();
-  }
-  pairs_.first.resize(filtered_size_);
-  pairs_.second.resize(filtered_size_);
+  // The static pairs stay in the list whatever moved: the force loop checks every pair for
+  // contact anyway, and a static pair whose grain has flown away is a cheap miss. Movers
+  // then add only the contacts that the static pairs do not already hold, so the list
+  // between builds is the static pairs followed by this step's extra contacts.
+  pairs_.first.resize(static_size_);
+  pairs_.second.resize(static_size_);
+  if (movers_.empty()) return;
   // Pairs in contact now; the list is rebuilt every step for movers, so no skin is needed.
   auto touching = [&](std::uint32_t i, std::uint32_t j) {
     const auto a = static_cast<Eigen::Index>(i), b = static_cast<Eigen::Index>(j);
@@ -84,28 +87,21 @@ void MoverAwareVerletList::assemble(const core::ParticleState& state, const core
   };
   for (const std::uint32_t i : movers_) {
     cells_.for_each_near(state.position.col(i), box, [&](std::uint32_t j) {
-      if (!is_mover_[j] && touching(i, j)) {
+      if (!is_mover_[j] && touching(i, j) && !is_static_pair(i, j)) {
         pairs_.first.push_back(std::min(i, j));
         pairs_.second.push_back(std::max(i, j));
       }
     });
   }
-  // Mover pairs by a sweep in z: sorted by height, a mover can only touch those less than
-  // one contact distance above it. Ties are broken by index, so the order is deterministic.
-  by_height_.clear();
-  for (const std::uint32_t i : movers_) by_height_.emplace_back(state.position(2, i), i);
-  std::sort(by_height_.begin(), by_height_.end());
-  const double reach = 2.0 * max_radius_;
-  for (std::size_t a = 0; a < by_height_.size(); ++a) {
-    const auto [za, i] = by_height_[a];
-    for (std::size_t b = a + 1; b < by_height_.size() && by_height_[b].first - za < reach; ++b) {
-      const std::uint32_t j = by_height_[b].second;
-      if (touching(i, j)) {
-        pairs_.first.push_back(std::min(i, j));
-        pairs_.second.push_back(std::max(i, j));
-      }
+  // Mover pairs from the movers binned at their current positions: touching means closer
+  // than 2 r_max, less than a cell, so they are in the same or adjacent cells.
+  mover_grid_.bin(movers_, state.position, box);
+  mover_grid_.for_each_pair([&](std::uint32_t i, std::uint32_t j) {
+    if (touching(i, j) && !is_static_pair(i, j)) {
+      pairs_.first.push_back(i);
+      pairs_.second.push_back(j);
     }
-  }
+  });
 }
 
 bool MoverAwareVerletList::update(const core::ParticleState& state, const core::PeriodicBox& box) {

@@ -3,8 +3,8 @@
 // large part of the skin in every step (10 m/s x 4.6e-6 s = 0.23 d). A plain Verlet list
 // would then rebuild almost every step. Here the few fast grains ("movers": moved more
 // than skin/2 since the build) leave the rebuild criterion: their pairs are found afresh
-// each step (a cell query against the slow grains, binned at the build, and a direct
-// check among the movers), and the list is rebuilt only when movers become many.
+// each step (a cell query against the slow grains, binned at the build, and one among the
+// movers, binned afresh in a MoverGrid), and the list is rebuilt only when movers become many.
 //
 // Correct for the same reason as a Verlet list: a slow grain j has moved less than skin/2,
 // so a mover i touching it now lies within 2 r_max + skin/2 of j's binned position, i.e.
@@ -14,12 +14,12 @@
 // of the last build, so a run resumed with rebuild_from(reference) is bit-identical.
 #include <Eigen/Core>
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 #include "core/particle_state.hpp"
 #include "core/periodic_box.hpp"
 #include "neighbor/cell_list.hpp"
+#include "neighbor/mover_grid.hpp"
 #include "neighbor/pair_list.hpp"
 
 namespace saltation::neighbor {
@@ -53,20 +53,20 @@ class MoverAwareVerletList {
              const core::PeriodicBox& box);
   [[nodiscard]] bool find_movers(const core::ParticleState& state, const core::PeriodicBox& box);
   void assemble(const core::ParticleState& state, const core::PeriodicBox& box);
+  [[nodiscard]] bool is_static_pair(std::uint32_t i, std::uint32_t j) const;
 
   double skin_, mover_fraction_;
   bool built_ = false;
   std::uint64_t rebuild_count_ = 0;
   CellList cells_;
   Eigen::Matrix3Xd reference_;
-  PairList static_pairs_, pairs_;
+  PairList pairs_;            // the static pairs of the build, then this step's extra contacts
+  std::size_t static_size_ = 0;
+  std::vector<std::uint32_t> partner_start_, partners_, cursor_;  // static partners per grain (CSR)
   double max_radius_ = 0.0;  // at the last build [m]
   std::vector<std::uint32_t> movers_;
-  std::vector<std::pair<double, std::uint32_t>> by_height_;  // movers sorted by z
+  MoverGrid mover_grid_;
   std::vector<char> is_mover_;
-  bool pairs_are_static_ = false;
-  std::vector<std::uint32_t> filtered_for_;  // the movers the head of pairs_ excludes
-  std::size_t filtered_size_ = 0;            // length of that head
 };
 
 }  // namespace saltation::neighbor

@@ -47,9 +47,15 @@ struct DragFactors {
 
 #include <cmath>
 
+#include "wind/fast_cbrt.hpp"
+
 namespace saltation::wind {
 inline double drag_rate(const DragFactors& f, double relative_speed_squared) {
-  const double t = f.a23 + std::cbrt(relative_speed_squared);
+  // fast_cbrt, not std::cbrt: this runs once per grain aloft per wind sweep, and glibc's cbrt
+  // (with its out-of-line frexp/scalbn) was ~12 % of a strong-transport run; fast_cbrt is
+  // inline, within 1 ulp of the correctly rounded root and, using only IEEE basic operations,
+  // gives the same bits in every build and with every libm (fast_cbrt.hpp).
+  const double t = f.a23 + fast_cbrt(relative_speed_squared);
   return f.coefficient * t * std::sqrt(t);
 }
 }  // namespace saltation::wind

@@ -86,3 +86,35 @@ TEST(MoverAwareVerletList, RebuildFromReferenceReproducesThePairs) {
   EXPECT_EQ(a.pairs().first, b.pairs().first);
   EXPECT_EQ(a.pairs().second, b.pairs().second);
 }
+
+TEST(MoverAwareVerletList, FindsContactsAmongGrainsHighAboveTheBed) {
+  // A dense cloud of fast grains far above the bed (and partly above the box top), where
+  // the bed's cells end: their contacts come from the mover grid alone; others dive into
+  // the bed's surface.
+  core::Rng rng(99);
+  const core::PeriodicBox box{.length_x = 12 * kD, .length_y = 5 * kD, .height = 30 * kD};
+  core::ParticleState s;
+  for (int i = 0; i < 150; ++i)
+    s.add_grain(Eigen::Vector3d(core::uniform(rng, 0, box.length_x), core::uniform(rng, 0, box.length_y),
+                                core::uniform(rng, 0.5 * kD, 3 * kD)),
+                kD * core::uniform(rng, 0.7, 1.3), 2650);
+  for (int i = 0; i < 40; ++i)
+    s.add_grain(Eigen::Vector3d(core::uniform(rng, 0, box.length_x), core::uniform(rng, 0, 2 * kD),
+                                core::uniform(rng, 26 * kD, 32 * kD)),
+                kD * core::uniform(rng, 0.7, 1.3), 2650);
+  neighbor::MoverAwareVerletList list(0.2 * kD, 0.5);
+  std::size_t most_movers = 0;
+  for (int step = 0; step < 200; ++step) {
+    (void)list.update(s, box);
+    most_movers = std::max(most_movers, list.mover_count());
+    expect_contains_all_contacts(list, s, box, step);
+    for (std::uint32_t i = 150; i < s.size(); ++i) {
+      // The cloud drifts in x at 0.3 d per step and sinks slowly towards the bed.
+      s.position(0, i) += 0.3 * kD;
+      s.position(2, i) -= (i % 2 == 0 ? 0.15 : 0.02) * kD;
+      s.position(1, i) += core::uniform(rng, -0.05, 0.05) * kD;
+      box.wrap(s.position.col(i));
+    }
+  }
+  EXPECT_GE(most_movers, 40u);  // the cloud really was handled as movers
+}
