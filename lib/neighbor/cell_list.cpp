@@ -75,7 +75,8 @@ template <class Keep>
 [[gnu::always_inline]] inline void scan_cell(std::uint32_t i, const std::uint32_t* begin,
                                              const std::uint32_t* end, const double* x,
                                              const double* r, double lx, double ly, double skin,
-                                             Keep keep, PairList& out) {
+                                             Keep keep, PairList& out, std::size_t& checks) {
+  checks += static_cast<std::size_t>(end - begin);
   const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2], ri = r[i] + skin;
   for (const std::uint32_t* it = begin; it != end; ++it) {
     const std::uint32_t j = *it;
@@ -93,7 +94,7 @@ template <class Keep>
 
 }  // namespace
 
-void CellList::find_pairs(const Eigen::Matrix3Xd& position, const Eigen::VectorXd& radius,
+std::size_t CellList::find_pairs(const Eigen::Matrix3Xd& position, const Eigen::VectorXd& radius,
                           const core::PeriodicBox& box, double skin, PairList& out) const {
   // Keep the capacity: after the first build the lists are reused without allocating.
   out.clear();
@@ -107,6 +108,7 @@ void CellList::find_pairs(const Eigen::Matrix3Xd& position, const Eigen::VectorX
   const double* r = radius.data();
   const std::uint32_t* sorted = sorted_.data();
   auto any = [](std::uint32_t) { return true; };
+  std::size_t checks = 0;
   if (nx_ >= 3 && ny_ >= 3) {
     // Half stencil: each cell with itself (k < l) and with the 13 cells after it.
     for (int iz = 0; iz < nz_; ++iz)
@@ -117,18 +119,18 @@ void CellList::find_pairs(const Eigen::Matrix3Xd& position, const Eigen::VectorX
           if (b == e) continue;
           for (std::uint32_t k = b; k < e; ++k) {
             const std::uint32_t i = sorted[k];
-            scan_cell(i, sorted + k + 1, sorted + e, x, r, lx, ly, skin, any, out);
+            scan_cell(i, sorted + k + 1, sorted + e, x, r, lx, ly, skin, any, out, checks);
             for (const auto& o : grid::kForwardStencil) {
               const int jz = iz + o[2];
               if (jz >= nz_) continue;  // open in z: no images
               const int jx = wrap_cell(ix + o[0], nx_), jy = wrap_cell(iy + o[1], ny_);
               const auto cj = static_cast<std::size_t>(cell_index(jx, jy, jz));
               scan_cell(i, sorted + cell_start_[cj], sorted + cell_start_[cj + 1], x, r, lx, ly,
-                        skin, any, out);
+                        skin, any, out, checks);
             }
           }
         }
-    return;
+    return checks;
   }
   // Narrow box: full stencil over the distinct neighbour cells, keeping j > i.
   for (std::size_t i = 0; i < n; ++i) {
@@ -145,11 +147,12 @@ void CellList::find_pairs(const Eigen::Matrix3Xd& position, const Eigen::VectorX
           const int jx = (ix + dx + nx_) % nx_;
           const auto c = static_cast<std::size_t>(cell_index(jx, jy, jz));
           scan_cell(gi, sorted + cell_start_[c], sorted + cell_start_[c + 1], x, r, lx, ly, skin,
-                    after_i, out);
+                    after_i, out, checks);
         }
       }
     }
   }
+  return checks;
 }
 
 }  // namespace saltation::neighbor

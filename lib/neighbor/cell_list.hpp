@@ -27,8 +27,9 @@ class CellList {
   /// into the primary cell in x and y (the minimum image assumes separations within one
   /// period). With a box narrower than twice the cut-off a pair is reported once, at its
   /// minimum image, and contacts through other images are not seen. Pairs come in cell
-  /// order (good locality for the force loop), each with first < second.
-  void find_pairs(const Eigen::Matrix3Xd& position, const Eigen::VectorXd& radius,
+  /// order (good locality for the force loop), each with first < second. Returns the
+  /// number of distance checks made (the work, for callers that weigh a rebuild).
+  std::size_t find_pairs(const Eigen::Matrix3Xd& position, const Eigen::VectorXd& radius,
                   const core::PeriodicBox& box, double skin, PairList& out) const;
 
   [[nodiscard]] std::array<int, 3> cell_counts() const { return {nx_, ny_, nz_}; }

@@ -20,7 +20,8 @@ void MoverAwareVerletList::build(const Eigen::Matrix3Xd& reference, const core::
   max_radius_ = state.size() > 0 ? state.radius.maxCoeff() : 0.0;
   reference_ = reference;
   cells_.build(reference_, box, 2.0 * max_radius_ + skin_);
-  cells_.find_pairs(reference_, state.radius, box, skin_, pairs_);
+  build_work_ = state.size() + cells_.find_pairs(reference_, state.radius, box, skin_, pairs_);
+  query_work_ = 0;
   static_size_ = pairs_.size();
   // Each grain's static partners (CSR), so a mover's contact can be checked against them.
   const std::size_t n = state.size();
@@ -87,6 +88,7 @@ void MoverAwareVerletList::assemble(const core::ParticleState& state, const core
   };
   for (const std::uint32_t i : movers_) {
     cells_.for_each_near(state.position.col(i), box, [&](std::uint32_t j) {
+      ++query_work_;
       if (!is_mover_[j] && touching(i, j) && !is_static_pair(i, j)) {
         pairs_.first.push_back(std::min(i, j));
         pairs_.second.push_back(std::max(i, j));
@@ -97,6 +99,7 @@ void MoverAwareVerletList::assemble(const core::ParticleState& state, const core
   // than 2 r_max, less than a cell, so they are in the same or adjacent cells.
   mover_grid_.bin(movers_, state.position, box);
   mover_grid_.for_each_pair([&](std::uint32_t i, std::uint32_t j) {
+    ++query_work_;
     if (touching(i, j) && !is_static_pair(i, j)) {
       pairs_.first.push_back(i);
       pairs_.second.push_back(j);
@@ -106,7 +109,12 @@ void MoverAwareVerletList::assemble(const core::ParticleState& state, const core
 
 bool MoverAwareVerletList::update(const core::ParticleState& state, const core::PeriodicBox& box) {
   bool rebuilt = false;
-  if (!built_ || reference_.cols() != state.position.cols() || !find_movers(state, box)) {
+  // Rebuild when the movers' queries since the build have cost as much as a build (the
+  // ski-rental rule: never more than twice the best possible total). In a creeping bed
+  // the movers are slow grains that a build would make static again; in strong transport
+  // they are grains in the air, whose queries are cheap and which a build cannot settle.
+  if (!built_ || reference_.cols() != state.position.cols() || query_work_ > build_work_ ||
+      !find_movers(state, box)) {
     build(state.position, state, box);
     movers_.clear();
     is_mover_.assign(state.size(), 0);
@@ -116,13 +124,14 @@ bool MoverAwareVerletList::update(const core::ParticleState& state, const core::
   return rebuilt;
 }
 
-void MoverAwareVerletList::rebuild_from(const Eigen::Matrix3Xd& reference, const core::ParticleState& state,
-                                        const core::PeriodicBox& box) {
+void MoverAwareVerletList::rebuild_from(const Eigen::Matrix3Xd& reference, std::uint64_t query_work,
+                                        const core::ParticleState& state, const core::PeriodicBox& box) {
   if (reference.cols() != state.position.cols())
     throw std::invalid_argument("MoverAwareVerletList::rebuild_from: " + std::to_string(reference.cols()) +
                                 " reference positions for " + std::to_string(state.position.cols()) + " grains");
   // Only the build: the next update() finds the movers exactly as the original run did.
   build(reference, state, box);
+  query_work_ = query_work;
   movers_.clear();
   is_mover_.assign(state.size(), 0);
 }

@@ -27,21 +27,23 @@ namespace saltation::neighbor {
 class MoverAwareVerletList {
  public:
   /// skin [m] > 0; the list is rebuilt when more than max(kMinMovers, mover_fraction N)
-  /// grains are movers.
+  /// grains are movers, or when the movers' queries have cost as much as a build.
   explicit MoverAwareVerletList(double skin, double mover_fraction = 0.05);
 
   /// Brings pairs() up to date for the current positions (wrapped in x and y); returns
   /// true if it rebuilt the list from scratch.
   bool update(const core::ParticleState& state, const core::PeriodicBox& box);
 
-  /// Rebuilds from given reference positions (a checkpoint's) instead of the current ones;
-  /// the next update() then continues exactly as the run that saved them.
-  void rebuild_from(const Eigen::Matrix3Xd& reference, const core::ParticleState& state,
-                    const core::PeriodicBox& box);
+  /// Rebuilds from given reference positions and query work (a checkpoint's) instead of
+  /// the current ones; the next update() then continues exactly as the run that saved them.
+  void rebuild_from(const Eigen::Matrix3Xd& reference, std::uint64_t query_work,
+                    const core::ParticleState& state, const core::PeriodicBox& box);
 
   /// Every pair that may touch now (each once, first != second).
   [[nodiscard]] const PairList& pairs() const { return pairs_; }
   [[nodiscard]] const Eigen::Matrix3Xd& reference_positions() const { return reference_; }
+  /// Distance checks the movers' queries made since the last build (decides the next one).
+  [[nodiscard]] std::uint64_t query_work() const { return query_work_; }
   [[nodiscard]] std::uint64_t rebuild_count() const { return rebuild_count_; }
   [[nodiscard]] std::size_t mover_count() const { return movers_.size(); }
   [[nodiscard]] double skin() const { return skin_; }
@@ -58,6 +60,7 @@ class MoverAwareVerletList {
   double skin_, mover_fraction_;
   bool built_ = false;
   std::uint64_t rebuild_count_ = 0;
+  std::uint64_t build_work_ = 0, query_work_ = 0;  // distance checks of the build / since it
   CellList cells_;
   Eigen::Matrix3Xd reference_;
   PairList pairs_;            // the static pairs of the build, then this step's extra contacts

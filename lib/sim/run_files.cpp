@@ -222,6 +222,7 @@ void save_checkpoint(const std::filesystem::path& path, const Simulation& sim, c
   f.set_attribute("/checkpoint", "next_bed_height_step", static_cast<std::int64_t>(r.next_bed_height_step));
   f.write("/checkpoint/wind_state", r.wind_state);
   f.write_matrix("/checkpoint/neighbor_reference", r.neighbor_reference.transpose(), {.units = "m"});
+  f.set_attribute("/checkpoint", "neighbor_query_work", static_cast<std::int64_t>(r.neighbor_query_work));
   write_series(f, "/timeseries", recorder.series());
   f.set_attribute("/timeseries", "order", join_names(recorder.series().names));
   write_profiles(f, recorder.profiles());
@@ -241,6 +242,7 @@ Checkpoint load_checkpoint(const std::filesystem::path& path) {
       static_cast<std::uint64_t>(f.attribute_int("/checkpoint", "next_bed_height_step"));
   c.resume.wind_state = f.read_vector("/checkpoint/wind_state");
   c.resume.neighbor_reference = f.read_matrix("/checkpoint/neighbor_reference").transpose();
+  c.resume.neighbor_query_work = static_cast<std::uint64_t>(f.attribute_int("/checkpoint", "neighbor_query_work"));
   c.series = read_series(f, "/timeseries");
   c.profiles = read_profiles(f);
   c.snapshots = read_snapshots(f);

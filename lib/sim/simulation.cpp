@@ -92,7 +92,7 @@ Simulation::Simulation(const SimulationConfig& config, core::ParticleState state
   wind_.restore_state(resume.wind_state);
   // The neighbour list as the saved run had it, so that its pairs come in the same order.
   if (resume.neighbor_reference.cols() == state_.position.cols())
-    neighbors_.rebuild_from(resume.neighbor_reference, state_, box_);
+    neighbors_.rebuild_from(resume.neighbor_reference, resume.neighbor_query_work, state_, box_);
 }
 
 // The step of model.md §3 in kick–drift–kick form: the half-step velocity v + Δt a/2 is
@@ -216,7 +216,8 @@ ResumeState Simulation::resume_state() const {
   return ResumeState{.time = time_, .step = step_, .bed_height = bed_height_,
                      .next_bed_height_step = next_bed_height_step_,
                      .wind_state = wind_.save_state(),
-                     .neighbor_reference = neighbors_.reference_positions()};
+                     .neighbor_reference = neighbors_.reference_positions(),
+                     .neighbor_query_work = neighbors_.query_work()};
 }
 
 }  // namespace saltation::sim

@@ -41,6 +41,7 @@ struct ResumeState {
   std::uint64_t next_bed_height_step = 0;
   std::vector<double> wind_state;  ///< the wind's warm start / relaxation memory
   Eigen::Matrix3Xd neighbor_reference;  ///< positions of the last neighbour-list build [m]
+  std::uint64_t neighbor_query_work = 0;  ///< the list's query work since that build [-]
 };
 
 class Simulation {

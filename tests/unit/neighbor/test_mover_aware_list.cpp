@@ -75,16 +75,40 @@ TEST(MoverAwareVerletList, RebuildFromReferenceReproducesThePairs) {
   for (int i = 0; i < 80; ++i)
     s.add_grain(Eigen::Vector3d(core::uniform(rng, 0, box.length_x), core::uniform(rng, 0, box.length_y),
                                 core::uniform(rng, 0.5 * kD, 3 * kD)), kD, 2650);
-  neighbor::MoverAwareVerletList a(0.2 * kD);
-  (void)a.update(s, box);
-  for (std::uint32_t i = 0; i < s.size(); i += 9) s.position(0, i) += 0.3 * kD;  // some movers
-  for (std::uint32_t i = 0; i < s.size(); ++i) box.wrap(s.position.col(i));
-  (void)a.update(s, box);
-  neighbor::MoverAwareVerletList b(0.2 * kD);
-  b.rebuild_from(a.reference_positions(), s, box);
-  (void)b.update(s, box);
+  auto move = [&](core::ParticleState& state, int step) {
+    // A third of the grains drift by 0.02-0.05 d per step: they become movers one by one,
+    // and their queries add up to a rebuild by query work within the 120 steps.
+    for (std::uint32_t i = 0; i < state.size(); i += 3) state.position(0, i) += (0.02 + 0.01 * (i % 4)) * kD;
+    state.position(2, static_cast<Eigen::Index>(step % state.size())) += 0.001 * kD;
+    for (std::uint32_t i = 0; i < state.size(); ++i) box.wrap(state.position.col(i));
+  };
+  // Movers up to half the grains, so that builds come from the query work.
+  neighbor::MoverAwareVerletList a(0.2 * kD, 0.5);
+  // Stop where a has movers and query work since its last build, i.e. mid-way.
+  int step = 0;
+  for (; step < 60 || a.mover_count() == 0 || a.query_work() == 0; ++step) {
+    ASSERT_LT(step, 300) << "never reached a state with movers";
+    move(s, step);
+    (void)a.update(s, box);
+  }
+  // "Resume" b from a's saved reference and query work, then run both on.
+  core::ParticleState t = s;
+  neighbor::MoverAwareVerletList b(0.2 * kD, 0.5);
+  b.rebuild_from(a.reference_positions(), a.query_work(), t, box);
+  (void)b.update(t, box);
   EXPECT_EQ(a.pairs().first, b.pairs().first);
   EXPECT_EQ(a.pairs().second, b.pairs().second);
+  const std::uint64_t a_builds = a.rebuild_count(), b_builds = b.rebuild_count();
+  for (const int stop = step + 120; step < stop; ++step) {
+    move(s, step);
+    move(t, step);
+    const bool ra = a.update(s, box), rb = b.update(t, box);
+    ASSERT_EQ(ra, rb) << "rebuild decisions differ at step " << step;
+    ASSERT_EQ(a.pairs().first, b.pairs().first) << "step " << step;
+    ASSERT_EQ(a.pairs().second, b.pairs().second) << "step " << step;
+  }
+  EXPECT_GT(a.rebuild_count() - a_builds, 0u);  // the continuation did rebuild
+  EXPECT_EQ(a.rebuild_count() - a_builds, b.rebuild_count() - b_builds);
 }
 
 TEST(MoverAwareVerletList, FindsContactsAmongGrainsHighAboveTheBed) {
