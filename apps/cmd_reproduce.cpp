@@ -30,6 +30,7 @@ struct ReproduceArgs {
   int threads = 0;
   bool no_dt_check = false;
   bool no_plots = false;
+  bool analysis_only = false;
   bool json = false;
 };
 
@@ -55,53 +56,11 @@ void run_plots(const std::filesystem::path& folder) {
                                          "installed? bash ci/install-deps.sh)", cmd));
 }
 
-void reproduce(const ReproduceArgs& args) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const Preset preset = preset_named(args.preset);
-  sim::SimulationConfig base = app::config_from(args.config, args.overrides);
-  base.time.end_time = args.end_time > 0 ? args.end_time : preset.end_time;
-  const std::size_t samples = static_cast<std::size_t>(args.samples > 0 ? args.samples : preset.samples);
-  const auto shear = args.shear_velocities.empty() ? preset.shear_velocities : args.shear_velocities;
-  const int threads = args.threads > 0 ? args.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  sim::require_valid(base);
-  const std::filesystem::path folder = args.out;
-  std::filesystem::create_directories(folder);
-
-  // 1. The bed, once; reused when the folder already has one.
-  const auto bed_file = folder / "bed.h5";
-  if (!std::filesystem::exists(bed_file)) {
-    app::ProgressPrinter progress("bed");
-    sim::Provenance prov = app::make_provenance(base);
-    const auto bed = sim::prepare_bed(base, [&](double t, double ke) {
-      progress.update(t / base.bed_preparation.max_settle_time, fmt::format("t = {:.3f} s  KE/(N m g d) = {:.2e}", t, ke));
-    });
-    prov.end_time = sim::utc_now();
-    sim::save_bed(bed_file, bed, prov);
-    progress.finish(fmt::format("{} grains settled in {:.2f} s", bed.state.size(), bed.settle_time));
-  }
-  const sim::PreparedBed bed = sim::load_bed(bed_file);
-
-  // 2. The sweep, and the time-step check at u* = 1.2 m/s with half the step (model.md §3).
-  ensemble::SweepPlan plan;
-  plan.folder = folder;
-  plan.samples = samples;
-  for (std::size_t i = 0; i < shear.size(); ++i) {
-    sim::SimulationConfig c = base;
-    c.wind.shear_velocity = shear[i];
-    sim::require_valid(c);
-    plan.points.push_back({ensemble::shear_label(shear[i]), c, i});
-  }
-  std::vector<ensemble::SweepPoint> dt_points;
-  if (!args.no_dt_check) {
-    sim::SimulationConfig c = base;
-    c.wind.shear_velocity = 1.2;
-    c.time.steps_per_collision = 2 * base.time.steps_per_collision;
-    // Its own stream block, after the sweep's, so that it never shares launches with them.
-    dt_points.push_back({"halfstep_" + ensemble::shear_label(1.2), c, shear.size()});
-  }
-  ensemble::SweepPlan all = plan;
-  all.points.insert(all.points.end(), dt_points.begin(), dt_points.end());
+// 2b. Runs the samples still missing (resuming checkpoints) and writes the ensemble files.
+ensemble::JobsResult simulate_and_reduce(const ensemble::SweepPlan& all, const std::filesystem::path& bed_file,
+                                         int threads, std::chrono::steady_clock::time_point wall_start) {
   auto provenance_of = [](const sim::SimulationConfig& c) { return app::make_provenance(c); };
+  const sim::PreparedBed bed = sim::load_bed(bed_file);
   const auto jobs = ensemble::sweep_jobs(all, provenance_of);
 
   app::ProgressPrinter progress("reproduce");
@@ -126,24 +85,89 @@ void reproduce(const ReproduceArgs& args) {
     std::exit(130);
   }
   progress.finish(fmt::format("{} samples run, {} found finished", result.completed, result.skipped));
-
-  // 3. Ensemble averages, fits, tables, figures.
   (void)ensemble::reduce_sweep(all, provenance_of);
+  return result;
+}
+
+void reproduce(const ReproduceArgs& args) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const Preset preset = preset_named(args.preset);
+  sim::SimulationConfig base = app::config_from(args.config, args.overrides);
+  base.time.end_time = args.end_time > 0 ? args.end_time : preset.end_time;
+  const std::size_t samples = static_cast<std::size_t>(args.samples > 0 ? args.samples : preset.samples);
+  const auto shear = args.shear_velocities.empty() ? preset.shear_velocities : args.shear_velocities;
+  const int threads = args.threads > 0 ? args.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  sim::require_valid(base);
+  const std::filesystem::path folder = args.out;
+  if (!args.analysis_only) std::filesystem::create_directories(folder);
+
+  // 1. The bed, once; reused when the folder already has one.
+  const auto bed_file = folder / "bed.h5";
+  if (!args.analysis_only && !std::filesystem::exists(bed_file)) {
+    app::ProgressPrinter progress("bed");
+    sim::Provenance prov = app::make_provenance(base);
+    const auto bed = sim::prepare_bed(base, [&](double t, double ke) {
+      progress.update(t / base.bed_preparation.max_settle_time, fmt::format("t = {:.3f} s  KE/(N m g d) = {:.2e}", t, ke));
+    });
+    prov.end_time = sim::utc_now();
+    sim::save_bed(bed_file, bed, prov);
+    progress.finish(fmt::format("{} grains settled in {:.2f} s", bed.state.size(), bed.settle_time));
+  }
+
+  // 2. The sweep, and the time-step check at u* = 1.2 m/s with half the step (model.md §3).
+  ensemble::SweepPlan plan;
+  plan.folder = folder;
+  plan.samples = samples;
+  for (std::size_t i = 0; i < shear.size(); ++i) {
+    sim::SimulationConfig c = base;
+    c.wind.shear_velocity = shear[i];
+    sim::require_valid(c);
+    plan.points.push_back({ensemble::shear_label(shear[i]), c, i});
+  }
+  std::vector<ensemble::SweepPoint> dt_points;
+  if (!args.no_dt_check) {
+    sim::SimulationConfig c = base;
+    c.wind.shear_velocity = 1.2;
+    c.time.steps_per_collision = 2 * base.time.steps_per_collision;
+    // Its own stream block, after the sweep's, so that it never shares launches with them.
+    dt_points.push_back({"halfstep_" + ensemble::shear_label(1.2), c, shear.size()});
+  }
+  ensemble::SweepPlan all = plan;
+  all.points.insert(all.points.end(), dt_points.begin(), dt_points.end());
+  ensemble::JobsResult result;
+  if (args.analysis_only) {
+    // Refit what is on disk: the ensemble files are the analysis' only input.
+    for (const auto& p : all.points)
+      if (const auto f = ensemble::ensemble_file(all, p); !std::filesystem::exists(f))
+        throw std::runtime_error(fmt::format("--analysis-only: {} does not exist (run without --analysis-only, "
+                                             "with the same sweep options, to simulate and reduce it)",
+                                             f.string()));
+  } else {
+    result = simulate_and_reduce(all, bed_file, threads, wall_start);
+  }
+
+  // 3. Ensemble averages (above), fits, tables, figures.
+  const auto analysis_start = std::chrono::steady_clock::now();
   app::AnalysisInputs inputs;
   inputs.folder = folder;
   inputs.air_density = base.wind.drag.fluid_density;
   inputs.gravity = base.grains.gravity;
   inputs.bootstrap_seed = base.run.seed;
+  inputs.threads = threads;
   for (const auto& p : plan.points)
     inputs.points.push_back({p.label, p.config.wind.shear_velocity, std::filesystem::relative(ensemble::ensemble_file(all, p), folder)});
   for (const auto& p : dt_points)
     inputs.dt_check.push_back({p.label, p.config.wind.shear_velocity, std::filesystem::relative(ensemble::ensemble_file(all, p), folder)});
   nlohmann::json fits = app::analyse_sweep(inputs);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const auto now = std::chrono::steady_clock::now();
+  const double wall = std::chrono::duration<double>(now - wall_start).count();
+  const double analysis_wall = std::chrono::duration<double>(now - analysis_start).count();
   const nlohmann::json run_info{{"command", app::make_provenance(base).command_line},
                                 {"git_commit", SALTATION_GIT_COMMIT},
                                 {"finished", sim::utc_now()},
                                 {"wall_seconds", wall},
+                                {"analysis_seconds", analysis_wall},
+                                {"analysis_only", args.analysis_only},
                                 {"threads", threads},
                                 {"preset", args.preset},
                                 {"samples_run_now", result.completed},
@@ -175,6 +199,9 @@ void register_reproduce(CLI::App& parent) {
   cmd->add_option("--threads", args->threads, "Worker threads (default: all cores); results do not depend on it");
   cmd->add_flag("--no-dt-check", args->no_dt_check, "Skip the half-time-step rerun at u* = 1.2 m/s");
   cmd->add_flag("--no-plots", args->no_plots, "Do not draw the figures");
+  cmd->add_flag("--analysis-only", args->analysis_only,
+                "Skip bed, simulation and reduction: refit the folder's existing ensemble files (give the same "
+                "sweep options as the run that wrote them)");
   cmd->add_flag("--json", args->json, "Print fits.json instead of the summary");
   cmd->callback([args] { reproduce(*args); });
 }

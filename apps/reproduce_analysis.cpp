@@ -54,6 +54,7 @@ json analyse_point(const AnalysisInputs& in, const AnalysedPoint& point, const s
   analysis::BootstrapOptions boot_options;
   boot_options.replicates = in.bootstrap_replicates;
   boot_options.seed = seed;
+  boot_options.threads = in.threads;
   const auto boot = analysis::bootstrap_saturation_length(samples, fit_options, boot_options);
   const auto plateau = analysis::estimate_plateau(samples);
   const auto f = io::H5File::open_read(file);

@@ -23,6 +23,7 @@ struct AnalysisInputs {
   double gravity = 9.81;                 ///< g [m/s^2]
   std::uint64_t bootstrap_seed = 1;
   int bootstrap_replicates = 1000;
+  int threads = 1;                       ///< bootstrap worker threads; results do not depend on it
 };
 
 /// Fits every selection; returns the JSON written to fits.json (all selections, the

@@ -109,6 +109,55 @@ std::string check_input(const FitModel& model, std::span<const double> x,
   return {};
 }
 
+bool all_finite(const gsl_matrix* m) {
+  for (std::size_t i = 0; i < m->size1; ++i)
+    for (std::size_t k = 0; k < m->size2; ++k)
+      if (!std::isfinite(gsl_matrix_get(m, i, k))) return false;
+  return true;
+}
+
+bool same_position(const gsl_vector* a, std::span<const double> b) {
+  for (std::size_t k = 0; k < b.size(); ++k)
+    if (gsl_vector_get(a, k) != b[k]) return false;
+  return true;
+}
+
+enum class DriverEnd { gsl_status, stuck_non_finite };
+
+// gsl_multifit_nlinear_driver's loop (iterate, then test; no progress on the first
+// iteration ends it; otherwise until a test passes or max_iterations), with one addition:
+// it stops once the position is stuck on a non-finite Jacobian. Every trial step from
+// there is NaN (it solves with J) and is rejected, so the position can never change again
+// and GSL's driver would burn the remaining iterations at ~16 residual evaluations each
+// (measured: 90 % of the bootstrap time of the reduced reproduction). The estimates are
+// the same either way; only the iteration count and the status (non_finite instead of
+// max_iterations) differ.
+DriverEnd drive(std::size_t max_iterations, const FitOptions& o, int& status, int& info,
+                gsl_multifit_nlinear_workspace* w) {
+  std::vector<double> before(gsl_multifit_nlinear_position(w)->size);
+  for (std::size_t iter = 0; iter < max_iterations;) {
+    const gsl_vector* x = gsl_multifit_nlinear_position(w);
+    for (std::size_t k = 0; k < before.size(); ++k) before[k] = gsl_vector_get(x, k);
+    status = gsl_multifit_nlinear_iterate(w);
+    if (status == GSL_ENOPROG && iter == 0) {
+      info = status;
+      status = GSL_EMAXITER;  // as GSL's driver: no step found at all
+      return DriverEnd::gsl_status;
+    }
+    ++iter;
+    status = gsl_multifit_nlinear_test(o.step_tolerance, o.gradient_tolerance, o.function_tolerance, &info, w);
+    if (status == GSL_ETOLF || status == GSL_ETOLX || status == GSL_ETOLG) {
+      info = status;  // converged to machine precision (tolerance below it)
+      status = GSL_SUCCESS;
+    }
+    if (status != GSL_CONTINUE) return DriverEnd::gsl_status;
+    if (same_position(gsl_multifit_nlinear_position(w), before) && !all_finite(gsl_multifit_nlinear_jac(w)))
+      return DriverEnd::stuck_non_finite;
+  }
+  status = GSL_EMAXITER;
+  return DriverEnd::gsl_status;
+}
+
 }  // namespace
 
 const char* to_string(FitStatus status) {
@@ -202,10 +251,9 @@ FitSummary fit_curve(const FitModel& model, std::span<const double> x, std::span
   const bool exact_start =
       status == GSL_SUCCESS && gsl_blas_dnrm2(gsl_multifit_nlinear_residual(w.get())) == 0.0;
   if (exact_start) info = 1;
+  DriverEnd end = DriverEnd::gsl_status;
   if (status == GSL_SUCCESS && !exact_start)
-    status = gsl_multifit_nlinear_driver(static_cast<std::size_t>(options.max_iterations),
-                                         options.step_tolerance, options.gradient_tolerance,
-                                         options.function_tolerance, nullptr, nullptr, &info, w.get());
+    end = drive(static_cast<std::size_t>(options.max_iterations), options, status, info, w.get());
   s.iterations = static_cast<int>(gsl_multifit_nlinear_niter(w.get()));
   s.function_evaluations = static_cast<int>(fdf.nevalf);
   s.jacobian_evaluations = static_cast<int>(fdf.nevaldf);
@@ -217,7 +265,11 @@ FitSummary fit_curve(const FitModel& model, std::span<const double> x, std::span
     s.message = "the model threw: " + pr.error;
     return s;
   }
-  if (status == GSL_EMAXITER) {
+  if (end == DriverEnd::stuck_non_finite) {
+    s.status = FitStatus::non_finite;
+    s.message = fmt::format("the Jacobian is not finite at the parameters reached after {} iterations: "
+                            "no further step is possible", s.iterations);
+  } else if (status == GSL_EMAXITER) {
     s.status = FitStatus::max_iterations;
     s.message = fmt::format("no convergence within max_iterations = {}", options.max_iterations);
   } else if (status == GSL_ENOPROG) {

@@ -3,9 +3,12 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include "core/random.hpp"
 
@@ -22,21 +25,6 @@ void throw_if_invalid(const Options& options, const char* what) {
     for (const auto& p : problems) all += " " + p + ";";
     throw std::invalid_argument(all);
   }
-}
-
-// Eq. (5) as a function of X with parameters (Q_s, x_0, L_s), with its exact gradient.
-FitModel saturation_model() {
-  FitModel m;
-  m.value = [](std::span<const double> b, double x) {
-    return b[0] * (1.0 - std::exp(-(x - b[1]) / b[2]));
-  };
-  m.gradient = [](std::span<const double> b, double x, std::span<double> g) {
-    const double e = std::exp(-(x - b[1]) / b[2]);
-    g[0] = 1.0 - e;
-    g[1] = -b[0] * e / b[2];
-    g[2] = -b[0] * e * (x - b[1]) / (b[2] * b[2]);
-  };
-  return m;
 }
 
 std::string check_series(std::span<const double> time, std::span<const double> velocity,
@@ -88,6 +76,22 @@ std::vector<double> initial_guess(std::span<const double> x, std::span<const dou
 
 }  // namespace
 
+FitModel saturation_model() {
+  FitModel m;
+  m.value = [](std::span<const double> b, double x) {
+    return b[0] * (1.0 - std::exp(-(x - b[1]) / b[2]));
+  };
+  // With e = exp(−(X − x_0)/L_s): ∂Q/∂Q_s = 1 − e, ∂Q/∂x_0 = −Q_s e/L_s,
+  // ∂Q/∂L_s = −Q_s e (X − x_0)/L_s².
+  m.gradient = [](std::span<const double> b, double x, std::span<double> g) {
+    const double e = std::exp(-(x - b[1]) / b[2]);
+    g[0] = 1.0 - e;
+    g[1] = -b[0] * e / b[2];
+    g[2] = -b[0] * e * (x - b[1]) / (b[2] * b[2]);
+  };
+  return m;
+}
+
 const char* to_string(SaturationStatus status) {
   switch (status) {
     case SaturationStatus::converged: return "converged";
@@ -137,6 +141,7 @@ std::vector<std::string> BootstrapOptions::validate() const {
     problems.push_back(fmt::format("confidence_level = {} (must be in (0, 1))", confidence_level));
   if (!(min_success_fraction >= 0.0 && min_success_fraction <= 1.0))
     problems.push_back(fmt::format("min_success_fraction = {} (must be in [0, 1])", min_success_fraction));
+  if (threads < 1) problems.push_back(fmt::format("threads = {} (must be >= 1)", threads));
   return problems;
 }
 
@@ -294,15 +299,41 @@ BootstrapInterval bootstrap_saturation_length(std::span<const TransportSeries> s
     b.message = e.what();
     return b;
   }
-  core::Rng rng(options.seed);
-  std::vector<std::size_t> pick(samples.size());
-  for (int rep = 0; rep < options.replicates; ++rep) {
+  // Each replicate depends only on (seed, its index): threads take replicates in any order
+  // and write only their own slot; the reduction below runs in replicate order.
+  const auto replicates = static_cast<std::size_t>(options.replicates);
+  std::vector<double> length_of(replicates, nan);  // NaN: the replicate's fit failed
+  const auto fit_replicate = [&](std::size_t rep, std::vector<std::size_t>& pick) {
+    core::Rng rng(core::derive_seed(options.seed, rep));
     for (auto& k : pick)
       k = std::min(samples.size() - 1,
                    static_cast<std::size_t>(core::uniform01(rng) * static_cast<double>(samples.size())));
     const SaturationFit f = fit_saturation(average_samples(samples, pick), fit_options);
-    if (f.ok()) b.lengths.push_back(f.saturation_length.value);
-  }
+    if (f.ok()) length_of[rep] = f.saturation_length.value;
+  };
+  const auto threads = std::min<std::size_t>(static_cast<std::size_t>(options.threads), replicates);
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> errors(threads);
+  const auto worker = [&](std::size_t t) {
+    try {
+      std::vector<std::size_t> pick(samples.size());
+      for (std::size_t rep = next++; rep < replicates; rep = next++) fit_replicate(rep, pick);
+    } catch (...) {
+      errors[t] = std::current_exception();
+      next = replicates;  // the others stop at their next replicate
+    }
+  };
+  if (threads == 1) {
+    worker(0);
+  } else {
+    std::vector<std::jthread> pool;
+    pool.reserve(threads);
+    for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker, t);
+  }  // joined here
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  for (double l : length_of)
+    if (!std::isnan(l)) b.lengths.push_back(l);
   b.replicates = options.replicates;
   b.successful = static_cast<int>(b.lengths.size());
   if (b.successful < std::max(2.0, options.min_success_fraction * options.replicates)) {

@@ -81,6 +81,11 @@ struct SaturationFit {
   [[nodiscard]] bool ok() const { return status == SaturationStatus::converged; }
 };
 
+/// Eq. (5) as a FitModel of X with parameters (Q_s [kg/(m s)], x_0 [m], L_s [m]) and its
+/// analytic gradient (exact, so the trust region and the covariance need no finite
+/// differences: one model evaluation per point instead of seven).
+[[nodiscard]] FitModel saturation_model();
+
 /// Fits Eq. (5) to an (ensemble-averaged) series. Never throws for bad data: see status.
 [[nodiscard]] SaturationFit fit_saturation(std::span<const double> time,
                                            std::span<const double> velocity,
@@ -94,9 +99,15 @@ struct SaturationFit {
 struct BootstrapOptions {
   int replicates = 1000;           ///< [-] resampled ensembles
   double confidence_level = 0.95;  ///< [-] of the percentile interval
-  std::uint64_t seed = 1;          ///< resampling stream (core::Rng)
+  /// Base of the resampling streams: replicate r draws its samples from
+  /// core::Rng(core::derive_seed(seed, r)), so each replicate is the same whichever thread
+  /// fits it.
+  std::uint64_t seed = 1;
   /// [-] below this fraction of replicates with a converged fit, no interval is given.
   double min_success_fraction = 0.9;
+  /// [-] worker threads fitting replicates (>= 1). The result is bit-identical for every
+  /// value: replicates have their own streams and are reduced in replicate order.
+  int threads = 1;
 
   [[nodiscard]] std::vector<std::string> validate() const;
 };
@@ -123,7 +134,8 @@ struct BootstrapInterval {
 /// Resamples the samples with replacement (uniform indices from core::uniform01), averages
 /// M and Q, refits Eq. (5), and returns the percentile interval of L_s (Efron's percentile
 /// method; quantiles by linear interpolation between order statistics, Hyndman–Fan type 7).
-/// Deterministic for a given seed. Needs at least 2 samples on one time grid.
+/// Deterministic for a given seed, whatever options.threads. Needs at least 2 samples on one
+/// time grid.
 [[nodiscard]] BootstrapInterval bootstrap_saturation_length(std::span<const TransportSeries> samples,
                                                             const SaturationFitOptions& fit_options,
                                                             const BootstrapOptions& options);

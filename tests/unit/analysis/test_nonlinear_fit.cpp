@@ -298,6 +298,30 @@ TEST(NonlinearFit, NonFiniteModelIsAStatus) {
   EXPECT_EQ(s.status, FitStatus::non_finite) << to_string(s.status) << " " << s.message;
 }
 
+TEST(NonlinearFit, StuckOnANonFiniteJacobianStopsAtOnce) {
+  // The first step reaches b = 2 (finite residuals, accepted), where the gradient is NaN:
+  // every later trial step is NaN and rejected. GSL's driver would spend all
+  // max_iterations there (~16 evaluations each, what made the reproduction's bootstrap
+  // slow); the fit stops instead, at the same position.
+  FitModel m;
+  m.value = [](std::span<const double> p, double) { return p[0]; };
+  m.gradient = [](std::span<const double> p, double, std::span<double> g) {
+    g[0] = p[0] > 1.0 ? std::nan("") : 1.0;
+  };
+  const std::vector<double> x{1, 2, 3}, y{2, 2, 2}, start{0.5};
+  const FitSummary s = fit_curve(m, x, y, {}, start);
+  EXPECT_EQ(s.status, FitStatus::non_finite) << to_string(s.status) << " " << s.message;
+  // Where the first (accepted) step went: what GSL's driver also ends with.
+  FitOptions one_step;
+  one_step.max_iterations = 1;
+  const FitSummary first = fit_curve(m, x, y, {}, start, one_step);
+  EXPECT_GT(first.estimates[0], 1.0);
+  EXPECT_EQ(s.estimates[0], first.estimates[0]);
+  EXPECT_LE(s.iterations, 3);
+  EXPECT_LT(s.function_evaluations, 100);  // not max_iterations × 16
+  EXPECT_TRUE(std::isfinite(s.chi_square));
+}
+
 TEST(NonlinearFit, InvalidInputIsAStatusAndOptionsListEveryProblem) {
   const std::vector<double> x{1, 2}, y{1, 2, 3}, start{1.0};
   const FitSummary s = fit_curve(decay_model(), x, y, {}, start);

@@ -1,6 +1,7 @@
 // The Eq. (5) fit on synthetic curves with a known saturation length (model.md §9).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -180,4 +181,82 @@ TEST(SaturationFit, WindowOnMeasuredFluxBiasesLsUpwardAndTheCurveWindowDoesNot) 
     else
       EXPECT_NEAR(mean, true_ls, 0.04 * true_ls);  // two standard errors of the mean
   }
+}
+
+TEST(SaturationModel, AnalyticGradientMatchesCentralDifferences) {
+  // Random (Q_s, x_0, L_s) and abscissae with ξ = (X − x_0)/L_s ∈ [0.1, 6], where no
+  // component of the gradient vanishes, so a relative comparison is meaningful.
+  const FitModel m = saturation_model();
+  core::Rng rng(20150305);
+  constexpr double agreement = 1e-7;  // relative: the differences below keep ~2e-8 (see the steps)
+  // Steps h = 3e-6 × (Q_s, L_s, L_s): x_0 shifts on the scale L_s (and may be 0). Truncation
+  // (h ξ/L_s)² grows with ξ ≤ 6 (6e-8 at 1e-5), rounding ε L_s/(h e^−ξ) with it (1e-8 at 3e-6).
+  constexpr double rel_step = 3e-6;
+  double worst = 0.0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const std::vector<double> b{core::uniform(rng, 1e-3, 0.1), core::uniform(rng, -1.0, 1.0),
+                                core::uniform(rng, 0.05, 5.0)};
+    const double x = b[1] + b[2] * core::uniform(rng, 0.1, 6.0);
+    std::vector<double> g(3);
+    m.gradient(b, x, g);
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double h = rel_step * (k == 0 ? b[0] : b[2]);
+      std::vector<double> up = b, down = b;
+      up[k] += h;
+      down[k] -= h;
+      const double fd = (m.value(up, x) - m.value(down, x)) / (up[k] - down[k]);
+      const double rel = std::abs(g[k] - fd) / std::abs(g[k]);
+      worst = std::max(worst, rel);
+      ASSERT_LT(rel, agreement) << "trial " << trial << " component " << k << ": analytic " << g[k]
+                                << ", central difference " << fd;
+    }
+  }
+  std::printf("[saturation] analytic vs central-difference gradient: worst relative %.2e\n", worst);
+}
+
+TEST(SaturationModel, AnalyticAndFiniteDifferenceJacobiansGiveTheSameFit) {
+  // The fitted window of a noisy curve, refitted from a 10 % off start with the analytic
+  // Jacobian and with GSL's central differences (the model without its gradient).
+  core::Rng rng(77);
+  const auto s = make_sample(3.0, eq5, 0.02, &rng);
+  const SaturationFit f = fit_saturation(s);
+  ASSERT_TRUE(f.ok()) << f.message;
+  std::vector<double> xw, qw;
+  for (std::size_t i : f.window) xw.push_back(f.distance[i]), qw.push_back(s.flux[i]);
+  const std::vector<double> start{1.1 * f.fit.estimates[0], f.fit.estimates[1] - 0.1 * f.fit.estimates[2],
+                                  0.9 * f.fit.estimates[2]};
+  const FitModel analytic = saturation_model();
+  FitModel finite_difference = analytic;
+  finite_difference.gradient = nullptr;
+  const FitSummary a = fit_curve(analytic, xw, qw, {}, start);
+  const FitSummary d = fit_curve(finite_difference, xw, qw, {}, start);
+  ASSERT_TRUE(a.ok()) << a.message;
+  ASSERT_TRUE(d.ok()) << d.message;
+  EXPECT_GT(a.jacobian_evaluations, 0);  // the analytic path was taken
+  EXPECT_EQ(d.jacobian_evaluations, 0);
+  // The fits' own tolerance in parameter space. GSL stops on the scaled gradient test
+  // |g_j| max(|b_j|, 1) ≤ gtol max(χ²/2, 1) (g = Jᵀr) or on a step below xtol; a gradient g
+  // leaves b off the minimum by (JᵀJ)⁻¹ g, and (JᵀJ)⁻¹ = C/s² with s² = χ²/dof. Both ends
+  // may be off by that, in either direction: twice the bound.
+  const FitOptions o;
+  const double s2 = a.chi_square / a.dof;
+  const auto own_tolerance = [&](std::size_t k) {
+    double bound = 0.0;
+    for (std::size_t j = 0; j < 3; ++j)
+      bound += std::abs(a.covariance(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j))) / s2 *
+               o.gradient_tolerance * std::max(0.5 * a.chi_square, 1.0) / std::max(std::abs(a.estimates[j]), 1.0);
+    return 2.0 * (bound + o.step_tolerance * (std::abs(a.estimates[k]) + o.step_tolerance));
+  };
+  constexpr double same_errors = 1e-6;  // relative, standard errors: J from ~1e-10-accurate differences
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_NEAR(a.estimates[k], d.estimates[k], own_tolerance(k)) << "parameter " << k;
+    EXPECT_NEAR(a.standard_errors[k], d.standard_errors[k], same_errors * a.standard_errors[k]) << "parameter " << k;
+    // The same minimum as fit_saturation's own (analytic) fit from its own start.
+    EXPECT_NEAR(a.estimates[k], f.fit.estimates[k], own_tolerance(k)) << "parameter " << k;
+    std::printf("[saturation] parameter %zu: |analytic − finite difference| = %.2e, own tolerance %.2e, SE %.2e\n",
+                k, std::abs(a.estimates[k] - d.estimates[k]), own_tolerance(k), a.standard_errors[k]);
+  }
+  std::printf("[saturation] analytic vs finite-difference fit: L_s %.15g vs %.15g m; %d vs %d "
+              "function evaluations\n",
+              a.estimates[2], d.estimates[2], a.function_evaluations, d.function_evaluations);
 }
