@@ -67,7 +67,10 @@ std::string git_commit_now() {
   };
   std::string commit = run("git -C '" + src + "' rev-parse --short=12 HEAD 2>/dev/null");
   if (commit.empty()) return SALTATION_GIT_COMMIT;
-  if (!run("git -C '" + src + "' status --porcelain --untracked-files=no 2>/dev/null").empty()) commit += "-dirty";
+  // reference_data/ is excluded: it is what --update writes, not what the references are
+  // made from (otherwise every file after the first would be marked dirty).
+  if (!run("git -C '" + src + "' status --porcelain --untracked-files=no -- . ':!reference_data' 2>/dev/null").empty())
+    commit += "-dirty";
   return commit;
 }
 
