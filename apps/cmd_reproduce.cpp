@@ -28,6 +28,7 @@ struct ReproduceArgs {
   int samples = 0;
   double end_time = 0.0;
   int threads = 0;
+  double threshold_fit_max = 1.0;  // [m/s] see AnalysisInputs::threshold_fit_max_shear_velocity
   bool no_dt_check = false;
   bool no_plots = false;
   bool analysis_only = false;
@@ -154,6 +155,7 @@ void reproduce(const ReproduceArgs& args) {
   inputs.gravity = base.grains.gravity;
   inputs.bootstrap_seed = base.run.seed;
   inputs.threads = threads;
+  inputs.threshold_fit_max_shear_velocity = args.threshold_fit_max;
   for (const auto& p : plan.points)
     inputs.points.push_back({p.label, p.config.wind.shear_velocity, std::filesystem::relative(ensemble::ensemble_file(all, p), folder)});
   for (const auto& p : dt_points)
@@ -169,6 +171,7 @@ void reproduce(const ReproduceArgs& args) {
                                 {"analysis_seconds", analysis_wall},
                                 {"analysis_only", args.analysis_only},
                                 {"threads", threads},
+                                {"threshold_fit_max_shear_velocity", args.threshold_fit_max},
                                 {"preset", args.preset},
                                 {"samples_run_now", result.completed},
                                 {"samples_found_finished", result.skipped}};
@@ -197,6 +200,16 @@ void register_reproduce(CLI::App& parent) {
   cmd->add_option("--samples", args->samples, "Samples per u* instead of the preset's");
   cmd->add_option("--end-time", args->end_time, "Simulated time per run [s] instead of the preset's");
   cmd->add_option("--threads", args->threads, "Worker threads (default: all cores); results do not depend on it");
+  cmd->add_option("--threshold-fit-max", args->threshold_fit_max,
+                  "u_t and mu are fitted to u* up to this [m/s] (near-threshold law; 'inf' for all points)")
+      ->capture_default_str()
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            double v = 0.0;
+            try { v = std::stod(text); } catch (const std::exception&) { v = -1.0; }
+            return v > 0.0 ? std::string() : "must be > 0 m/s ('inf' for all points), got '" + text + "'";
+          },
+          "U*>0"));
   cmd->add_flag("--no-dt-check", args->no_dt_check, "Skip the half-time-step rerun at u* = 1.2 m/s");
   cmd->add_flag("--no-plots", args->no_plots, "Do not draw the figures");
   cmd->add_flag("--analysis-only", args->analysis_only,

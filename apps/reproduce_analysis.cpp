@@ -124,9 +124,17 @@ json analyse_selection(const AnalysisInputs& in, const std::string& sel) {
     lse.push_back(boot_ok ? f["bootstrap"]["std"].get<double>() : (ok ? f["L_s"]["se"].get<double>() : NAN));
   }
   json sweep;
-  const auto threshold = analysis::fit_flux_threshold(u, qs, qse);
+  // u_t and mu from the points near threshold (AnalysisInputs::threshold_fit_max_shear_velocity).
+  const auto near_q = analysis::points_up_to(in.threshold_fit_max_shear_velocity, u, qs, qse);
+  const auto near_m = analysis::points_up_to(in.threshold_fit_max_shear_velocity, u, ms, mse);
+  sweep["threshold_fit_max_shear_velocity"] =
+      std::isfinite(in.threshold_fit_max_shear_velocity) ? json(in.threshold_fit_max_shear_velocity) : json("all");
+  const auto threshold = analysis::fit_flux_threshold(near_q.shear_velocity, near_q.value, near_q.error);
   sweep["flux_threshold"] = line_json(threshold);
-  const auto friction = analysis::fit_mass_friction(u, ms, mse, in.air_density, in.gravity);
+  const auto threshold_all = analysis::fit_flux_threshold(u, qs, qse);
+  sweep["flux_threshold_all_points"] = line_json(threshold_all);
+  if (threshold_all.ok()) sweep["u_t_all_points"] = estimate_json(threshold_all.parameter(1));
+  const auto friction = analysis::fit_mass_friction(near_m.shear_velocity, near_m.value, near_m.error, in.air_density, in.gravity);
   sweep["mass_friction"] = line_json(friction);
   double ut = NAN;
   if (threshold.ok()) {
@@ -241,8 +249,14 @@ void write_summaries(const std::filesystem::path& folder, const nlohmann::json& 
     }
     const auto& s = table["sweep"];
     md << "\nSweep-level fits:\n\n";
-    md << "- u_t (Q_s = A (u*² − u_t²)) = " << fmt_est(s.value("u_t", json())) << " m/s\n";
-    md << "- μ (M_s = ρ_f (u*² − u_t²)/(μ g)) = " << fmt_est(s.value("mu", json())) << "\n";
+    const std::string range = s["threshold_fit_max_shear_velocity"].is_number()
+                                  ? fmt::format("u* ≤ {} m/s", s["threshold_fit_max_shear_velocity"].get<double>())
+                                  : std::string("all u*");
+    md << "- u_t (Q_s = A (u*² − u_t²), " << range << ", " << s["flux_threshold"]["points"].get<int>()
+       << " points) = " << fmt_est(s.value("u_t", json())) << " m/s; from all "
+       << s["flux_threshold_all_points"]["points"].get<int>() << " points: " << fmt_est(s.value("u_t_all_points", json()))
+       << " m/s\n";
+    md << "- μ (M_s = ρ_f (u*² − u_t²)/(μ g), " << range << ") = " << fmt_est(s.value("mu", json())) << "\n";
     md << "- a (L_s = a u*²/g − b) = " << fmt_est(s.value("a", json())) << ", b = " << fmt_est(s.value("b", json()), 1e3, "{:.3g}") << " mm\n";
     md << "- c (L_s = c u*²/g) = " << fmt_est(s.value("c", json())) << "\n";
     md << "- α (L_s = α V_s²/g) = " << fmt_est(s.value("alpha", json())) << "\n";

@@ -24,6 +24,12 @@ struct AnalysisInputs {
   std::uint64_t bootstrap_seed = 1;
   int bootstrap_replicates = 1000;
   int threads = 1;                       ///< bootstrap worker threads; results do not depend on it
+  /// u_t and mu are fitted to the points with u* <= this [m/s] (infinity: all points).
+  /// model.md §9 does not say which points define "the u* at which the extrapolated Q_s
+  /// vanishes"; Q_s = A (u*^2 - u_t^2) is a near-threshold law (Ungar & Haff 1987), so the
+  /// default extrapolates from the lower half of the paper's sweep. The all-points fit is
+  /// reported beside it (flux_threshold_all_points).
+  double threshold_fit_max_shear_velocity = 1.0;
 };
 
 /// Fits every selection; returns the JSON written to fits.json (all selections, the

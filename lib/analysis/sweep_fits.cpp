@@ -1,5 +1,8 @@
 #include "analysis/sweep_fits.hpp"
 
+#include <stdexcept>
+#include <string>
+
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -87,6 +90,22 @@ void make_threshold_positive(LineFit& f, std::size_t k) {
 }
 
 }  // namespace
+
+SweepPoints points_up_to(double max_u, std::span<const double> u, std::span<const double> value,
+                         std::span<const double> error) {
+  if (value.size() != u.size() || (!error.empty() && error.size() != u.size()))
+    throw std::invalid_argument("points_up_to: " + std::to_string(u.size()) + " u* values but " +
+                                std::to_string(value.size()) + " values and " + std::to_string(error.size()) +
+                                " errors");
+  SweepPoints out;
+  for (std::size_t k = 0; k < u.size(); ++k)
+    if (u[k] <= max_u) {
+      out.shear_velocity.push_back(u[k]);
+      out.value.push_back(value[k]);
+      if (!error.empty()) out.error.push_back(error[k]);
+    }
+  return out;
+}
 
 LineFit fit_flux_threshold(std::span<const double> u, std::span<const double> q,
                            std::span<const double> q_error, const FitOptions& options) {

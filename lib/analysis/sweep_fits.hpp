@@ -33,6 +33,14 @@ struct LineFit {
   [[nodiscard]] Estimate parameter(std::size_t k) const { return parameter_estimate(fit, k); }
 };
 
+/// The points of a sweep with u* <= max_shear_velocity [m/s] (all of them for +inf), to fit
+/// a near-threshold law to the low end only. `error` may be empty (and then stays empty).
+struct SweepPoints {
+  std::vector<double> shear_velocity, value, error;
+};
+[[nodiscard]] SweepPoints points_up_to(double max_shear_velocity, std::span<const double> shear_velocity,
+                                       std::span<const double> value, std::span<const double> error);
+
 /// Q_s = A (u*² − u_t²); parameters (A [kg s/m³], u_t [m/s]).
 [[nodiscard]] LineFit fit_flux_threshold(std::span<const double> shear_velocity,
                                          std::span<const double> saturated_flux,

@@ -2,6 +2,8 @@
 // synthetic data with known u_t, μ, a, b, c and α.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cmath>
 
 #include "analysis/plateau.hpp"
@@ -152,4 +154,26 @@ TEST(SweepFits, UnweightedFitsHaveNoReducedChiSquare) {
   EXPECT_FALSE(t.weighted);
   EXPECT_TRUE(std::isnan(t.reduced_chi_square));
   expect_inside(t.parameter(1), true_ut, "u_t unweighted");
+}
+
+TEST(SweepFits, ThresholdFromTheLowEndIgnoresASteeperLawAbove) {
+  // Q_s = A (u*^2 - u_t^2) up to 1 m/s, then growing faster (as in the strong-transport
+  // runs): the low-end points give u_t exactly, all points do not.
+  std::vector<double> u, q;
+  for (double x = 0.4; x < 1.85; x += 0.1) {
+    u.push_back(x);
+    const double steeper = x > 1.0 ? 1.0 + 3.0 * (x - 1.0) * (x - 1.0) : 1.0;
+    q.push_back(true_a_flux * (x * x - true_ut * true_ut) * steeper);
+  }
+  const SweepPoints low = points_up_to(1.0 + 1e-9, u, q, {});
+  EXPECT_EQ(low.shear_velocity.size(), 7u);  // 0.4 ... 1.0
+  EXPECT_TRUE(low.error.empty());
+  const LineFit t = fit_flux_threshold(low.shear_velocity, low.value, low.error);
+  ASSERT_TRUE(t.ok()) << t.fit.message;
+  EXPECT_NEAR(t.parameter(1).value, true_ut, 1e-8);
+  const LineFit all = fit_flux_threshold(u, q, {});
+  ASSERT_TRUE(all.ok()) << all.fit.message;
+  EXPECT_GT(std::abs(all.parameter(1).value - true_ut), 0.05);  // the selection matters
+  EXPECT_EQ(points_up_to(std::numeric_limits<double>::infinity(), u, q, {}).value.size(), u.size());
+  EXPECT_THROW((void)points_up_to(1.0, u, std::vector<double>(3, 0.0), {}), std::invalid_argument);
 }
