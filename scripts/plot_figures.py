@@ -74,8 +74,15 @@ def figure2(folder, fits):
     hi = np.array([p["saturation_fit"]["L_s"]["ci_high"] for p in pts])
     boot = [p["saturation_fit"].get("bootstrap") for p in pts]
     fig, ax = plt.subplots(figsize=(6.0, 4.5))
-    ax.errorbar(u / ut, 1e3 * ls, yerr=1e3 * np.vstack([ls - lo, hi - ls]), fmt="ko", capsize=3,
+    # A fit on a nearly flat, noisy curve can have an interval many orders wider than L_s:
+    # such points are drawn open, without that bar (it would only run off the axes).
+    bounded = (hi - lo) < 3 * np.nanmax(ls)
+    yerr = 1e3 * np.vstack([ls - lo, hi - ls])
+    ax.errorbar(u[bounded] / ut, 1e3 * ls[bounded], yerr=yerr[:, bounded], fmt="ko", capsize=3,
                 label="DEM, 95 % fit interval")
+    if (~bounded).any():
+        ax.plot(u[~bounded] / ut, 1e3 * ls[~bounded], "o", mfc="white", mec="k",
+                label="DEM, fit interval unbounded")
     has_boot = np.array([bool(b) and b.get("status") == "ok" for b in boot])
     if has_boot.any():
         blo = np.array([b["low"] if ok else np.nan for b, ok in zip(boot, has_boot)])
@@ -83,9 +90,10 @@ def figure2(folder, fits):
         k = has_boot
         ax.errorbar(u[k] / ut * 1.01, 1e3 * ls[k], yerr=1e3 * np.vstack([ls[k] - blo[k], bhi[k] - ls[k]]),
                     fmt="none", ecolor="0.6", capsize=2, label="95 % bootstrap over samples")
-    # A fit on a nearly flat curve can have an interval many orders wider than L_s; keep the
-    # axis on the values (such bars run off the axes) rather than on that interval.
-    ax.set_ylim(0, 1.3e3 * np.nanmax(np.where(hi < 3 * ls.max(), hi, ls)))
+    top = np.nanmax(np.where(bounded, hi, ls))
+    if has_boot.any():
+        top = max(top, np.nanmax(np.where(has_boot & (bhi < 3 * np.nanmax(ls)), bhi, ls)))
+    ax.set_ylim(0, 1.1e3 * top)
     uu = np.linspace(4 * ut, max(u.max(), 4 * ut) * 1.02, 100) if np.isfinite(ut) else u
     if sweep.get("a") and sweep.get("b"):
         a, b = sweep["a"]["value"], sweep["b"]["value"]
@@ -96,10 +104,13 @@ def figure2(folder, fits):
         ax.plot(uu / ut, 1e3 * c * uu ** 2 / G, "k:", label=rf"$L_s = c u_*^2/g$, c = {c:.2f}")
     ax.set_xlabel(r"$u_*/u_t$ [-]" + (f"  ($u_t$ = {ut:.3f} m/s)" if np.isfinite(ut) else ""))
     ax.set_ylabel(r"saturation length $L_s$ [mm]")
-    ax.legend(loc="lower right", fontsize=8)
-    inset = fig.add_axes([0.22, 0.5, 0.3, 0.32])  # upper left: the data rise to the right
+    # Below the axes: inside, the legend hid points whatever corner it took.
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, fontsize=8, frameon=False)
+    fig.subplots_adjust(bottom=0.27)
+    inset = fig.add_axes([0.22, 0.55, 0.3, 0.28])  # upper left: the data rise to the right
     vs = np.array([p["V_s"]["value"] for p in pts])
-    inset.errorbar(vs ** 2 / G * 1e3, 1e3 * ls, yerr=1e3 * np.vstack([ls - lo, hi - ls]), fmt="ko", ms=3)
+    inset.errorbar(vs[bounded] ** 2 / G * 1e3, 1e3 * ls[bounded], yerr=yerr[:, bounded], fmt="ko", ms=3)
+    inset.plot(vs[~bounded] ** 2 / G * 1e3, 1e3 * ls[~bounded], "o", ms=3, mfc="white", mec="k")
     if sweep.get("alpha"):
         al = sweep["alpha"]["value"]
         xx = np.linspace(0, (vs ** 2 / G).max() * 1.05, 50)
