@@ -67,7 +67,17 @@ def figure1(folder, fits, point):
 def figure2(folder, fits):
     sweep = fits["sweep"]
     ut = sweep["u_t"]["value"] if sweep.get("u_t") else float("nan")
+    # Without a threshold (too few points near it, e.g. the quick preset) plot against u*.
+    scale = ut if np.isfinite(ut) else 1.0
     pts = [p for p in fits["points"] if p["saturation_fit"].get("status") == "converged"]
+    if not pts:
+        pts_note = "no converged L_s fit"
+        fig, ax = plt.subplots(figsize=(6.0, 4.5))
+        ax.text(0.5, 0.5, pts_note, ha="center", va="center", transform=ax.transAxes)
+        for ext in ("png", "pdf"):
+            fig.savefig(folder / f"fig2.{ext}", dpi=150)
+        plt.close(fig)
+        return
     u = np.array([p["shear_velocity"] for p in pts])
     ls = np.array([p["saturation_fit"]["L_s"]["value"] for p in pts])
     lo = np.array([p["saturation_fit"]["L_s"]["ci_low"] for p in pts])
@@ -78,17 +88,17 @@ def figure2(folder, fits):
     # such points are drawn open, without that bar (it would only run off the axes).
     bounded = (hi - lo) < 3 * np.nanmax(ls)
     yerr = 1e3 * np.vstack([ls - lo, hi - ls])
-    ax.errorbar(u[bounded] / ut, 1e3 * ls[bounded], yerr=yerr[:, bounded], fmt="ko", capsize=3,
+    ax.errorbar(u[bounded] / scale, 1e3 * ls[bounded], yerr=yerr[:, bounded], fmt="ko", capsize=3,
                 label="DEM, 95 % fit interval")
     if (~bounded).any():
-        ax.plot(u[~bounded] / ut, 1e3 * ls[~bounded], "o", mfc="white", mec="k",
+        ax.plot(u[~bounded] / scale, 1e3 * ls[~bounded], "o", mfc="white", mec="k",
                 label="DEM, fit interval unbounded")
     has_boot = np.array([bool(b) and b.get("status") == "ok" for b in boot])
     if has_boot.any():
         blo = np.array([b["low"] if ok else np.nan for b, ok in zip(boot, has_boot)])
         bhi = np.array([b["high"] if ok else np.nan for b, ok in zip(boot, has_boot)])
         k = has_boot
-        ax.errorbar(u[k] / ut * 1.01, 1e3 * ls[k], yerr=1e3 * np.vstack([ls[k] - blo[k], bhi[k] - ls[k]]),
+        ax.errorbar(u[k] / scale * 1.01, 1e3 * ls[k], yerr=1e3 * np.vstack([ls[k] - blo[k], bhi[k] - ls[k]]),
                     fmt="none", ecolor="0.6", capsize=2, label="95 % bootstrap over samples")
     top = np.nanmax(np.where(bounded, hi, ls))
     if has_boot.any():
@@ -102,7 +112,8 @@ def figure2(folder, fits):
     if sweep.get("c"):
         c = sweep["c"]["value"]
         ax.plot(uu / ut, 1e3 * c * uu ** 2 / G, "k:", label=rf"$L_s = c u_*^2/g$, c = {c:.2f}")
-    ax.set_xlabel(r"$u_*/u_t$ [-]" + (f"  ($u_t$ = {ut:.3f} m/s)" if np.isfinite(ut) else ""))
+    ax.set_xlabel(r"$u_*/u_t$ [-]" + f"  ($u_t$ = {ut:.3f} m/s)" if np.isfinite(ut)
+                  else r"$u_*$ [m/s]  ($u_t$ not determined: the lines need it)")
     ax.set_ylabel(r"saturation length $L_s$ [mm]")
     # Below the axes: inside, the legend hid points whatever corner it took.
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, fontsize=8, frameon=False)
