@@ -2,6 +2,8 @@
 // adversarial configurations.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "brute_force.hpp"
 #include "core/random.hpp"
 #include "neighbor/cell_list.hpp"
@@ -131,3 +133,32 @@ TEST(CellList, RejectsBadCellSize) {
 }
 
 }  // namespace
+
+TEST(CellList, ForEachNearVisitsEveryGrainWithinACellAndNoneHighAbove) {
+  // The contract MoverAwareVerletList relies on: every grain whose binned position is
+  // closer to the point than the cell size is visited, wherever the point is (inside the
+  // bed, just above its top, above the box); a point a full cell above the highest grain
+  // visits nothing.
+  Rng rng(31);
+  const PeriodicBox box{.length_x = 9 * d, .length_y = 4.5 * d, .height = 60 * d};
+  const ParticleState s = random_grains(120, box, rng, 0.5 * d, 4 * d);
+  const double cell = 1.5 * d;
+  CellList cells;
+  cells.build(s.position, box, cell);
+  const double top = s.position.row(2).maxCoeff();
+  for (int k = 0; k < 400; ++k) {
+    const Eigen::Vector3d p(uniform(rng, -box.length_x, 2 * box.length_x), uniform(rng, 0.0, box.length_y),
+                            k % 4 == 0 ? uniform(rng, top, top + 1.2 * cell) : uniform(rng, -d, 70 * d));
+    std::vector<int> visits(s.size(), 0);
+    cells.for_each_near(p, box, [&](std::uint32_t j) { ++visits[j]; });
+    for (std::uint32_t j = 0; j < s.size(); ++j) {
+      EXPECT_LE(visits[j], 1) << "grain " << j << " visited twice";
+      if (box.minimum_image(p - s.position.col(j)).norm() < cell) {
+        EXPECT_EQ(visits[j], 1) << "missed grain " << j;
+      }
+    }
+    if (p.z() - top >= cell) {
+      EXPECT_EQ(std::count(visits.begin(), visits.end(), 1), 0) << "z = " << p.z() / d << " d";
+    }
+  }
+}
