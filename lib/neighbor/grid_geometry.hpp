@@ -19,6 +19,20 @@ inline int cells_along(double length, double min_cell_size, const char* axis) {
   return static_cast<int>(std::clamp(n, 1.0, 1.0e6));
 }
 
+/// Cells along x, y and z for a box, with the total capped at 4e6 by shrinking z only (x
+/// and y stay intact for periodicity).
+struct GridShape {
+  int nx = 0, ny = 0, nz = 0;
+};
+inline GridShape shape_for(double length_x, double length_y, double height, double min_cell_size) {
+  GridShape g{cells_along(length_x, min_cell_size, "x"), cells_along(length_y, min_cell_size, "y"),
+              cells_along(height, min_cell_size, "z (height)")};
+  const double max_cells = 4.0e6;
+  if (static_cast<double>(g.nx) * g.ny * g.nz > max_cells)
+    g.nz = std::max(1, static_cast<int>(max_cells / (static_cast<double>(g.nx) * g.ny)));
+  return g;
+}
+
 /// Index of the cell at fractional cell coordinate c in [0, n); outside values (a grain
 /// above the top, NaN) are clamped into the first or last cell. Clamping never increases
 /// the index distance between two points, so adjacency is preserved.

@@ -12,13 +12,10 @@ void MoverGrid::configure(const core::PeriodicBox& box, double min_cell_size) {
   if (!(min_cell_size > 0.0) || !std::isfinite(min_cell_size))
     throw std::invalid_argument("MoverGrid: min_cell_size = " + std::to_string(min_cell_size) +
                                 " m must be finite and > 0");
-  nx_ = grid::cells_along(box.length_x, min_cell_size, "x");
-  ny_ = grid::cells_along(box.length_y, min_cell_size, "y");
-  nz_ = grid::cells_along(box.height, min_cell_size, "z (height)");
-  // The same cap as CellList: x and y intact (periodicity), z shrunk.
-  const double max_cells = 4.0e6;
-  if (static_cast<double>(nx_) * ny_ * nz_ > max_cells)
-    nz_ = std::max(1, static_cast<int>(max_cells / (static_cast<double>(nx_) * ny_)));
+  const auto shape = grid::shape_for(box.length_x, box.length_y, box.height, min_cell_size);
+  nx_ = shape.nx;
+  ny_ = shape.ny;
+  nz_ = shape.nz;
   inv_wx_ = nx_ / box.length_x;
   inv_wy_ = ny_ / box.length_y;
   inv_wz_ = nz_ / box.height;
