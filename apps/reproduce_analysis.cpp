@@ -61,7 +61,7 @@ json analyse_point(const AnalysisInputs& in, const AnalysedPoint& point, const s
   const double aloft = late_mean(f.read_vector("/timeseries/grains_" + sel), 1.0 / 3.0);
 
   json fj{{"status", analysis::to_string(fit.status)}, {"message", fit.message}};
-  if (fit.ok()) {
+  if (fit.has_estimates()) {  // overshooting fits keep their numbers; only "converged" enters the lines
     fj["Q_s"] = estimate_json(fit.saturated_flux);
     fj["x0"] = estimate_json(fit.offset);
     fj["L_s"] = estimate_json(fit.saturation_length);

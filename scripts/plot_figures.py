@@ -40,14 +40,15 @@ def figure1(folder, fits, point):
     ax.plot(t, v / vs, "k-.", label=r"$V/V_s$")
     ax.plot(t, q / qs, "k-", label=r"$Q/Q_s$")
     fit = point["saturation_fit"]
-    if fit.get("status") == "converged":
+    if fit.get("status") in ("converged", "overshoots"):
         x = cumulative_trapezoid(v, t)
         window = (t >= fit["window_t_start"]) & (t <= fit["window_t_end"])
         qs_fit, x0, ls = fit["Q_s"]["value"], fit["x0"]["value"], fit["L_s"]["value"]
         model = qs_fit * (1.0 - np.exp(-(x[window] - x0) / ls)) / qs
         step = max(1, window.sum() // 25)
         ax.plot(t[window][::step], model[::step], "rx", ms=5,
-                label=rf"Eq. (5) fit, $L_s$ = {1e3 * ls:.1f} mm")
+                label=rf"Eq. (5) fit, $L_s$ = {1e3 * ls:.1f} mm"
+                + ("" if fit["status"] == "converged" else " (overshoots)"))
     ax.axhline(1.0, color="0.7", lw=0.8)
     ax.set_xlabel("time t [s]")
     ax.set_ylabel("normalised value [-]")

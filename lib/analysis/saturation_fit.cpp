@@ -101,6 +101,7 @@ const char* to_string(SaturationStatus status) {
     case SaturationStatus::window_too_small: return "window_too_small";
     case SaturationStatus::window_not_converged: return "window_not_converged";
     case SaturationStatus::fit_failed: return "fit_failed";
+    case SaturationStatus::overshoots: return "overshoots";
   }
   return "unknown";
 }
@@ -128,6 +129,8 @@ std::vector<std::string> SaturationFitOptions::validate() const {
     problems.push_back(fmt::format("max_tail_rise = {} (must be finite and > 0)", max_tail_rise));
   if (!(initial_tail_fraction > 0.0 && initial_tail_fraction <= 1.0))
     problems.push_back(fmt::format("initial_tail_fraction = {} (must be in (0, 1])", initial_tail_fraction));
+  if (max_points_above < 0)
+    problems.push_back(fmt::format("max_points_above = {} (must be >= 0)", max_points_above));
   if (!(min_saturated_lengths >= 0.0 && std::isfinite(min_saturated_lengths)))
     problems.push_back(fmt::format("min_saturated_lengths = {} (must be finite and >= 0)", min_saturated_lengths));
   for (auto& p : fit.validate()) problems.push_back("fit." + p);
@@ -250,11 +253,22 @@ SaturationFit fit_saturation(std::span<const double> time, std::span<const doubl
                             reached, options.min_saturated_lengths);
     return r;
   }
-  r.status = SaturationStatus::converged;
-  r.message = fmt::format("window stable after {} iterations, {} points", r.window_iterations, r.window_points);
   r.saturated_flux = parameter_estimate(r.fit, 0);
   r.offset = parameter_estimate(r.fit, 1);
   r.saturation_length = parameter_estimate(r.fit, 2);
+  if (r.points_above_window > options.max_points_above) {
+    const auto peak = std::max_element(flux.begin(), flux.end()) - flux.begin();
+    r.status = SaturationStatus::overshoots;
+    r.message = fmt::format(
+        "the fit converged, but {} points exceed (1 + {}) Q_s (largest Q = {:.3g} Q_s at t = {:.3g} s; "
+        "max_points_above = {}): Q comes down to Q_s from above for part of the run, which Eq. (5) "
+        "cannot describe, so the window's rise need not be the approach to saturation",
+        r.points_above_window, options.window_half_width, flux[static_cast<std::size_t>(peak)] / qs_fit,
+        time[static_cast<std::size_t>(peak)], options.max_points_above);
+    return r;
+  }
+  r.status = SaturationStatus::converged;
+  r.message = fmt::format("window stable after {} iterations, {} points", r.window_iterations, r.window_points);
   return r;
 }
 

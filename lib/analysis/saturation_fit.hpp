@@ -41,6 +41,11 @@ struct SaturationFitOptions {
   /// (initial_tail_fraction) exceeds that of its first half by more than this fraction of
   /// their mean, the flux is still rising at the end of the run: too_short.
   double max_tail_rise = 0.05;
+  /// [-] more points than this with Q > (1 + window_half_width) Q_s: overshoots. Eq. (5) never
+  /// exceeds Q_s, so such points mean Q came down to Q_s from above for part of the run (in
+  /// the default set-up at u* ≤ 1 m/s: the ten launched grains' flight), and the window then
+  /// holds a rise that is not the approach to saturation.
+  int max_points_above = 0;
   FitOptions fit;  ///< the nonlinear least-squares settings (confidence level included)
 
   [[nodiscard]] std::vector<std::string> validate() const;
@@ -54,6 +59,7 @@ enum class SaturationStatus {
   window_too_small,      ///< fewer than min_window_points inside the window
   window_not_converged,  ///< the window kept changing for max_window_iterations
   fit_failed,            ///< the least-squares fit did not converge (see fit.message)
+  overshoots,            ///< converged, but Q exceeds the window from above (estimates kept, not ok)
 };
 
 [[nodiscard]] const char* to_string(SaturationStatus status);
@@ -61,14 +67,15 @@ enum class SaturationStatus {
 struct SaturationFit {
   SaturationStatus status = SaturationStatus::invalid_input;
   std::string message;
-  // NaN unless status == converged: a failed fit gives no number.
+  // NaN unless status is converged or overshoots: a failed fit gives no number, an
+  // overshooting one keeps its numbers for diagnosis but is not ok().
   Estimate saturated_flux;     ///< Q_s [kg/(m s)]
   Estimate offset;             ///< x_0 [m]
   Estimate saturation_length;  ///< L_s [m]
   int window_iterations = 0;   ///< [-] window updates made
   int window_points = 0;       ///< [-] points in the final window
   /// [-] points with Q > (1 + half width) Q_s: an overshoot, which Eq. (5) (an approach from
-  /// below) cannot describe; with many of them the fitted L_s is meaningless (see the tests).
+  /// below) cannot describe; with more than max_points_above of them the status is overshoots.
   int points_above_window = 0;
   double window_begin_time = 0.0;  ///< first time in the window [s]
   double window_end_time = 0.0;    ///< last time in the window [s]
@@ -79,6 +86,8 @@ struct SaturationFit {
   FitSummary fit;                      ///< the last least-squares fit, for diagnostics
 
   [[nodiscard]] bool ok() const { return status == SaturationStatus::converged; }
+  /// The estimates are numbers (converged, or converged but overshooting).
+  [[nodiscard]] bool has_estimates() const { return ok() || status == SaturationStatus::overshoots; }
 };
 
 /// Eq. (5) as a FitModel of X with parameters (Q_s [kg/(m s)], x_0 [m], L_s [m]) and its

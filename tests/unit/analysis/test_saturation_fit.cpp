@@ -105,12 +105,22 @@ TEST(SaturationFit, OvershootIsCutOutOfTheWindow) {
               "[%.3f, %.3f] s, %d points; %s\n",
               to_string(f.status), f.saturated_flux.value, f.saturation_length.value, f.offset.value,
               f.window_begin_time, f.window_end_time, f.window_points, f.message.c_str());
-  // Documented behaviour (measured): the fit "converges" on the relaxation from above, with
-  // Q_s 11 % high and L_s 15× too short; the only warning is points_above_window.
-  ASSERT_TRUE(f.ok()) << to_string(f.status);
+  // Measured: the least-squares fit converges on the relaxation from above, with Q_s 11 %
+  // high and L_s 15× too short. The points above the window make it overshoots, not ok, with
+  // those numbers kept for diagnosis.
+  EXPECT_EQ(f.status, SaturationStatus::overshoots) << f.message;
+  EXPECT_FALSE(f.ok());
   EXPECT_GT(f.points_above_window, 20);
   EXPECT_GT(f.saturated_flux.value, 1.05 * true_qs);
   EXPECT_LT(f.saturation_length.value, 0.2 * true_ls);
+  // Allowing that many points above the window gives the bare fit back as converged.
+  SaturationFitOptions lenient;
+  lenient.max_points_above = f.points_above_window;
+  const SaturationFit g = fit_saturation(s, lenient);
+  EXPECT_TRUE(g.ok()) << g.message;
+  EXPECT_EQ(g.saturation_length.value, f.saturation_length.value);
+  lenient.max_points_above = -1;
+  EXPECT_THROW((void)fit_saturation(s, lenient), std::invalid_argument);
 }
 
 TEST(Bootstrap, PercentileIntervalOverSamplesCoversTheTruthAndIsWiderForCorrelatedNoise) {
