@@ -32,15 +32,6 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(GSL REQUIRED)
 find_package(Threads REQUIRED)
 
-# Provenance compiled into the program (outputs record it).
-execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE SALTATION_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-execute_process(COMMAND git status --porcelain --untracked-files=no WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE SALTATION_GIT_DIRTY OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(SALTATION_GIT_DIRTY)
-  set(SALTATION_GIT_COMMIT "${SALTATION_GIT_COMMIT}-dirty")
-endif()
-
 include(cmake/saltation_helpers.cmake)
 enable_testing()
 include(GoogleTest)

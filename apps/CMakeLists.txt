@@ -11,8 +11,17 @@ foreach(component IN LISTS SALTATION_COMPONENTS)
 endforeach()
 target_link_libraries(saltation PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
                       tomlplusplus::tomlplusplus Threads::Threads)
+# Provenance compiled into the program (outputs record it). The commit is read at every
+# build by cmake/git_commit.cmake into generated/git_commit.hpp.
+set(git_commit_header ${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.hpp)
+add_custom_target(saltation_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${git_commit_header}
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${git_commit_header}
+  COMMENT "Reading the git commit for the program's provenance")
+add_dependencies(saltation saltation_git_commit)
+target_include_directories(saltation PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(saltation PRIVATE SALTATION_VERSION="${PROJECT_VERSION}"
-                           SALTATION_GIT_COMMIT="${SALTATION_GIT_COMMIT}"
                            SALTATION_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
                            SALTATION_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
                            SALTATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

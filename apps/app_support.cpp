@@ -1,4 +1,5 @@
 #include "app_support.hpp"
+#include "git_commit.hpp"
 
 #include <unistd.h>
 

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "git_commit.hpp"
 #include "app_support.hpp"
 #include "command_registry.hpp"
 #include "config_file.hpp"

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "git_commit.hpp"
 #include "app_support.hpp"
 #include "command_registry.hpp"
 #include "config_file.hpp"

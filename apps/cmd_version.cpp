@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "git_commit.hpp"
 #include "command_registry.hpp"
 
 namespace {

@@ -6,6 +6,7 @@
 
 #include "app_support.hpp"
 #include "command_registry.hpp"
+#include "git_commit.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"saltation: grain-by-grain simulation of wind-blown sand and its saturation"};

@@ -14,6 +14,12 @@ add_test(NAME integration.kill_and_resume
                  ${CMAKE_BINARY_DIR}/kill-and-resume)
 set_tests_properties(integration.kill_and_resume PROPERTIES LABELS "integration;slow" TIMEOUT 600)
 
+# The program's recorded commit is the checkout's, dirty flag included (provenance).
+add_test(NAME integration.version_commit
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_version_commit.sh $<TARGET_FILE:saltation>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(integration.version_commit PROPERTIES LABELS integration SKIP_RETURN_CODE 77)
+
 # One test per case of `saltation regression` (apps/regression_cases.cpp): each computes its
 # case and compares it with reference_data/<case>.h5 on the tight and the physics tier. The
 # references are never regenerated here (that is `saltation regression --update`).
