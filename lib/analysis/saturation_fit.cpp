@@ -76,18 +76,28 @@ std::vector<double> initial_guess(std::span<const double> x, std::span<const dou
 
 }  // namespace
 
+// The exponent −(X − x_0)/L_s is capped: a trust-region trial with L_s near or below zero
+// would otherwise overflow exp to inf, BLAS's scaled norm of such residuals is NaN, and
+// GSL's step test (rho > 0 is false for NaN, so the step is not rejected) accepts it: the
+// fit then ends on a non-finite model (measured: 10 % of the bootstrap replicates at
+// u* = 1.2 m/s). With the cap such trials cost ~e^100 Q_s² and are rejected. Near any fit
+// the exponent is below a few units, so the cap changes nothing there.
+constexpr double kMaxExponent = 50.0;
+
 FitModel saturation_model() {
   FitModel m;
   m.value = [](std::span<const double> b, double x) {
-    return b[0] * (1.0 - std::exp(-(x - b[1]) / b[2]));
+    return b[0] * (1.0 - std::exp(std::min(kMaxExponent, -(x - b[1]) / b[2])));
   };
   // With e = exp(−(X − x_0)/L_s): ∂Q/∂Q_s = 1 − e, ∂Q/∂x_0 = −Q_s e/L_s,
-  // ∂Q/∂L_s = −Q_s e (X − x_0)/L_s².
+  // ∂Q/∂L_s = −Q_s e (X − x_0)/L_s²; past the cap e is constant and only ∂Q/∂Q_s remains.
   m.gradient = [](std::span<const double> b, double x, std::span<double> g) {
-    const double e = std::exp(-(x - b[1]) / b[2]);
+    const double exponent = -(x - b[1]) / b[2];
+    const bool capped = !(exponent < kMaxExponent);
+    const double e = std::exp(capped ? kMaxExponent : exponent);
     g[0] = 1.0 - e;
-    g[1] = -b[0] * e / b[2];
-    g[2] = -b[0] * e * (x - b[1]) / (b[2] * b[2]);
+    g[1] = capped ? 0.0 : -b[0] * e / b[2];
+    g[2] = capped ? 0.0 : -b[0] * e * (x - b[1]) / (b[2] * b[2]);
   };
   return m;
 }

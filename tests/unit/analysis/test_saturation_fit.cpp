@@ -270,3 +270,35 @@ TEST(SaturationModel, AnalyticAndFiniteDifferenceJacobiansGiveTheSameFit) {
               "function evaluations\n",
               a.estimates[2], d.estimates[2], a.function_evaluations, d.function_evaluations);
 }
+
+TEST(SaturationModel, ATrialStepThroughLsZeroIsRejectedNotAccepted) {
+  // Eq. (5) without the exponent cap of saturation_model(), to show what the cap prevents.
+  FitModel uncapped;
+  uncapped.value = [](std::span<const double> b, double x) { return b[0] * (1.0 - std::exp(-(x - b[1]) / b[2])); };
+  uncapped.gradient = [](std::span<const double> b, double x, std::span<double> g) {
+    const double e = std::exp(-(x - b[1]) / b[2]);
+    g[0] = 1.0 - e;
+    g[1] = -b[0] * e / b[2];
+    g[2] = -b[0] * e * (x - b[1]) / (b[2] * b[2]);
+  };
+  // Q_s = 1, x_0 = 0, L_s = 0.1 m on a window X in [0.17, 2.16] m with ±1 % noise. From
+  // this start (found by a search over seeds and starts) the trust region tries L_s < 0:
+  // uncapped, exp overflows, the residual norm is NaN and GSL accepts the step.
+  saltation::core::Rng rng(11);
+  std::vector<double> x, q;
+  for (int i = 0; i < 200; ++i) {
+    x.push_back(0.17 + 0.01 * i);
+    q.push_back(1.0 - std::exp(-x.back() / 0.1) + 0.02 * (saltation::core::uniform01(rng) - 0.5));
+  }
+  const std::vector<double> start{0.95, -0.1, 0.05};
+  EXPECT_EQ(fit_curve(uncapped, x, q, {}, start, {}).status, FitStatus::non_finite);
+  const FitSummary f = fit_curve(saturation_model(), x, q, {}, start, {});
+  ASSERT_TRUE(f.ok()) << f.message;
+  EXPECT_LE(f.lower[2], 0.1);
+  EXPECT_GE(f.upper[2], 0.1);
+  EXPECT_LE(f.lower[0], 1.0);
+  EXPECT_GE(f.upper[0], 1.0);
+  // Where the cap is not reached, the capped model is Eq. (5) to the bit.
+  const std::vector<double> b{1.0, 0.0, 0.1};
+  for (double xi : x) EXPECT_EQ(saturation_model().value(b, xi), uncapped.value(b, xi));
+}
