@@ -69,13 +69,11 @@ ensemble::JobsResult simulate_and_reduce(const ensemble::SweepPlan& all, const s
   ensemble::JobsOptions options;
   options.threads = threads;
   options.stop_requested = &app::install_stop_handlers();
-  const double total_particle_time = static_cast<double>(jobs.size());
   options.progress = [&](const ensemble::JobsProgress& p) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     progress.update(p.fraction, fmt::format("{}/{} samples done, {:.0f} steps/s, {:.0f} s elapsed", p.finished,
                                             p.total, p.steps_per_second, wall));
   };
-  (void)total_particle_time;
   const auto result = ensemble::run_jobs(jobs, bed, options);
   if (!result.errors.empty()) {
     std::string msg = fmt::format("{} sample(s) failed:", result.errors.size());

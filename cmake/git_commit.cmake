@@ -4,7 +4,10 @@
 # unchanged tree recompiles nothing.
 execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${SOURCE_DIR}
                 OUTPUT_VARIABLE commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-execute_process(COMMAND git status --porcelain --untracked-files=no WORKING_DIRECTORY ${SOURCE_DIR}
+# results/ and reference_data/ are outputs of the program, not its source: committing a
+# reproduction's files must not make the next build of the same code "dirty".
+execute_process(COMMAND git status --porcelain --untracked-files=no -- . :!results :!reference_data
+                WORKING_DIRECTORY ${SOURCE_DIR}
                 OUTPUT_VARIABLE dirty OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT commit)
   set(commit "unknown")
