@@ -3,12 +3,14 @@
 // holding the ensemble average). Human table or --json; --out writes the JSON too.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "analysis/plateau.hpp"
@@ -29,6 +31,7 @@ struct FitArgs {
   int bootstrap = 1000;
   std::uint64_t seed = 1;
   std::string selection = "measured";
+  int threads = 0;  ///< bootstrap worker threads; 0: all cores
 };
 
 // NaN is not JSON: write null.
@@ -59,6 +62,8 @@ void run_fit(const FitArgs& a) {
     BootstrapOptions bo;
     bo.replicates = a.bootstrap;
     bo.seed = a.seed;
+    // Each replicate has its own stream (derive_seed(seed, r)): the interval does not depend on it.
+    bo.threads = a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     boot = bootstrap_saturation_length(samples, so, bo);
   }
 
@@ -122,6 +127,8 @@ void register_fit(CLI::App& parent) {
   cmd->add_option("--tail", a->tail, "Late fraction of the run for the plateau (default 1/3)");
   cmd->add_option("--bootstrap", a->bootstrap, "Bootstrap replicates over samples (default 1000, 0 = off)");
   cmd->add_option("--seed", a->seed, "Bootstrap seed (default 1)");
+  cmd->add_option("--threads", a->threads, "Bootstrap worker threads (default: all cores); results do not depend on it")
+      ->check(CLI::Range(0, 4096));
   cmd->add_option("--selection", a->selection, "Window on 'measured' Q (paper) or the fitted 'curve'");
   cmd->callback([a] { run_fit(*a); });
 }
