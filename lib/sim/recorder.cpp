@@ -43,6 +43,9 @@ void Recorder::sample(Simulation& sim) {
     const Transport t = measure_transport(state, box, h,
                                           fast ? config_.measurement.fast_grain_threshold : 0.0);
     if (!fast) series_.append("bed_height_" + name, h, "m");
+    // heights[] ran the bottom-up solve just now; 1 marks an unreliable wind-based h.
+    if (k == static_cast<int>(Selection::Wind))
+      series_.append("bed_height_wind_round_off", sim.wind_height_at_round_off() ? 1.0 : 0.0, "1");
     series_.append("M_" + name, t.mass, "kg/m^2");
     series_.append("Q_" + name, t.flux, "kg/(m s)");
     series_.append("V_" + name, t.mass > 0 ? t.flux / t.mass : 0.0, "m/s");
@@ -63,6 +66,7 @@ void Recorder::sample(Simulation& sim) {
   series_.append("wind_sweeps_mean", static_cast<double>(diag.wind_sweeps) / steps, "1");
   series_.append("wind_sweeps_max", static_cast<double>(diag.max_wind_sweeps), "1");
   series_.append("wind_unconverged_steps", static_cast<double>(diag.wind_unconverged_steps), "1");
+  series_.append("wind_round_off_steps", static_cast<double>(diag.wind_round_off_steps), "1");
   series_.append("neighbor_rebuilds", static_cast<double>(diag.neighbor_rebuilds), "1");
   series_.append("fluid_bed_stress", sim.wind().last_report().fluid_bed_stress, "Pa");
   for (const double zd : config_.measurement.wind_probe_diameters) {

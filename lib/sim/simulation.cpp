@@ -128,6 +128,7 @@ void Simulation::compute_forces() {
     diagnostics_.imaginary_root_cells += report.imaginary_root_cells;
     diagnostics_.wind_sweeps += report.sweeps;
     if (!report.converged) ++diagnostics_.wind_unconverged_steps;
+    if (report.root_at_round_off) ++diagnostics_.wind_round_off_steps;
     diagnostics_.max_wind_sweeps =
         std::max<std::uint64_t>(diagnostics_.max_wind_sweeps, report.sweeps);
   }
@@ -157,7 +158,7 @@ double Simulation::wind_based_bed_height() {
   // Reset first: its warm start would otherwise carry history that checkpoints do not keep.
   bottom_wind_.reset();
   scratch_force_.setZero(3, state_.position.cols());
-  (void)bottom_wind_.apply(state_, state_.velocity, 0.0, time_, scratch_force_);
+  wind_height_round_off_ = bottom_wind_.apply(state_, state_.velocity, 0.0, time_, scratch_force_).root_at_round_off;
   const double z_max = state_.position.row(2).maxCoeff() + config_.grains.sizes.mean_diameter;
   return bed_.wind_height([this](double z) { return bottom_wind_.wind_speed(z); },
                           config_.wind.shear_velocity, z_max);

@@ -29,6 +29,9 @@ struct StepDiagnostics {
   std::uint64_t wind_sweeps = 0;           ///< upward sweeps of the coupling solve [-]
   std::uint64_t max_wind_sweeps = 0;       ///< most sweeps in one step [-]
   std::uint64_t wind_unconverged_steps = 0;  ///< steps whose root find missed its tolerance [-]
+  /// Steps whose root find ended with the bracket at round-off while |R| >= tolerance (counted
+  /// as converged: the branch point of coupled_wind.cpp) [-].
+  std::uint64_t wind_round_off_steps = 0;
   std::uint64_t neighbor_rebuilds = 0;     ///< Verlet-list rebuilds [-]
 };
 
@@ -78,6 +81,10 @@ class Simulation {
   /// SolidFraction, Wind, Geometric (for the measurements; costs a few sweeps).
   [[nodiscard]] std::array<double, 3> bed_heights_all_definitions();
 
+  /// Whether the last wind-based h came from a bottom-up solve that ended at round-off with
+  /// |R| >= tolerance (then that h is unreliable: see results/thick-bed-check/README.md).
+  [[nodiscard]] bool wind_height_at_round_off() const { return wind_height_round_off_; }
+
  private:
   struct NoInitialForces {};
   Simulation(const SimulationConfig& config, core::ParticleState state, Forcing forcing,
@@ -102,6 +109,7 @@ class Simulation {
   // this second wind and its scratch forces exist only for it.
   wind::CoupledWind bottom_wind_;
   Eigen::Matrix3Xd scratch_force_;
+  bool wind_height_round_off_ = false;
   std::vector<std::uint32_t> fixed_grains_;
   double time_ = 0.0;
   std::uint64_t step_ = 0;
