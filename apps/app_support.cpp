@@ -3,9 +3,11 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <thread>
 #include <fmt/core.h>
 
 #include "config_file.hpp"
@@ -33,10 +35,16 @@ void set_command_line(int argc, char** argv) {
   }
 }
 
+const char* git_commit() { return SALTATION_GIT_COMMIT; }
+
+int worker_threads(int requested) {
+  return requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 sim::Provenance make_provenance(const sim::SimulationConfig& config) {
   return sim::Provenance{.config_toml = to_toml(config, false),
                          .version = SALTATION_VERSION,
-                         .git_commit = SALTATION_GIT_COMMIT,
+                         .git_commit = git_commit(),
                          .compiler = SALTATION_COMPILER,
                          .build_type = SALTATION_BUILD_TYPE,
                          .compile_flags = SALTATION_COMPILE_FLAGS,

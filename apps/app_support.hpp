@@ -12,6 +12,13 @@ namespace saltation::app {
 /// Remembers the command line for provenance (called once by main).
 void set_command_line(int argc, char** argv);
 
+/// The git commit this program was built from ("-dirty" if tracked source files differed).
+/// Only app_support.cpp includes the generated header, so a new commit recompiles one file.
+[[nodiscard]] const char* git_commit();
+
+/// Worker threads for a --threads option: the request if > 0, else all cores (at least 1).
+[[nodiscard]] int worker_threads(int requested);
+
 /// Provenance of a run with this configuration, started now.
 [[nodiscard]] sim::Provenance make_provenance(const sim::SimulationConfig& config);
 

@@ -3,18 +3,17 @@
 // holding the ensemble average). Human table or --json; --out writes the JSON too.
 #include <fmt/core.h>
 
-#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "analysis/plateau.hpp"
 #include "analysis/saturation_fit.hpp"
+#include "app_support.hpp"
 #include "command_registry.hpp"
 #include "fit_input.hpp"
 
@@ -63,7 +62,7 @@ void run_fit(const FitArgs& a) {
     bo.replicates = a.bootstrap;
     bo.seed = a.seed;
     // Each replicate has its own stream (derive_seed(seed, r)): the interval does not depend on it.
-    bo.threads = a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    bo.threads = saltation::app::worker_threads(a.threads);
     boot = bootstrap_saturation_length(samples, so, bo);
   }
 

@@ -20,7 +20,6 @@
 #include <string>
 #include <vector>
 
-#include "git_commit.hpp"
 #include "app_support.hpp"
 #include "command_registry.hpp"
 #include "config_file.hpp"
@@ -67,7 +66,7 @@ std::string git_commit_now() {
     return out;
   };
   std::string commit = run("git -C '" + src + "' rev-parse --short=12 HEAD 2>/dev/null");
-  if (commit.empty()) return SALTATION_GIT_COMMIT;
+  if (commit.empty()) return saltation::app::git_commit();
   // reference_data/ is excluded: it is what --update writes, not what the references are
   // made from (otherwise every file after the first would be marked dirty).
   if (!run("git -C '" + src + "' status --porcelain --untracked-files=no -- . ':!reference_data' 2>/dev/null").empty())

@@ -7,9 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <thread>
 
-#include "git_commit.hpp"
 #include "app_support.hpp"
 #include "command_registry.hpp"
 #include "config_file.hpp"
@@ -96,7 +94,7 @@ void reproduce(const ReproduceArgs& args) {
   base.time.end_time = args.end_time > 0 ? args.end_time : preset.end_time;
   const std::size_t samples = static_cast<std::size_t>(args.samples > 0 ? args.samples : preset.samples);
   const auto shear = args.shear_velocities.empty() ? preset.shear_velocities : args.shear_velocities;
-  const int threads = args.threads > 0 ? args.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = app::worker_threads(args.threads);
   sim::require_valid(base);
   const std::filesystem::path folder = args.out;
   if (!args.analysis_only) std::filesystem::create_directories(folder);
@@ -164,7 +162,7 @@ void reproduce(const ReproduceArgs& args) {
   const double wall = std::chrono::duration<double>(now - wall_start).count();
   const double analysis_wall = std::chrono::duration<double>(now - analysis_start).count();
   const nlohmann::json run_info{{"command", app::make_provenance(base).command_line},
-                                {"git_commit", SALTATION_GIT_COMMIT},
+                                {"git_commit", app::git_commit()},
                                 {"finished", sim::utc_now()},
                                 {"wall_seconds", wall},
                                 {"analysis_seconds", analysis_wall},

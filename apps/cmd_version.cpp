@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "git_commit.hpp"
+#include "app_support.hpp"
 #include "command_registry.hpp"
 
 namespace {
@@ -13,12 +13,12 @@ void register_version(CLI::App& parent) {
   cmd->add_flag("--json", *json, "Print as JSON");
   cmd->callback([json] {
     if (*json) {
-      nlohmann::json j{{"version", SALTATION_VERSION}, {"git_commit", SALTATION_GIT_COMMIT},
+      nlohmann::json j{{"version", SALTATION_VERSION}, {"git_commit", saltation::app::git_commit()},
                        {"compiler", SALTATION_COMPILER}, {"build_type", SALTATION_BUILD_TYPE}};
       fmt::print("{}\n", j.dump(2));
     } else {
       fmt::print("saltation {} ({})\ncompiler: {}\nbuild: {}\n", SALTATION_VERSION,
-                 SALTATION_GIT_COMMIT, SALTATION_COMPILER, SALTATION_BUILD_TYPE);
+                 saltation::app::git_commit(), SALTATION_COMPILER, SALTATION_BUILD_TYPE);
     }
   });
 }

@@ -6,12 +6,11 @@
 
 #include "app_support.hpp"
 #include "command_registry.hpp"
-#include "git_commit.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"saltation: grain-by-grain simulation of wind-blown sand and its saturation"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string(SALTATION_VERSION) + " (" SALTATION_GIT_COMMIT ")");
+  app.set_version_flag("--version", std::string(SALTATION_VERSION) + " (" + saltation::app::git_commit() + ")");
   saltation::app::set_command_line(argc, argv);
   saltation::app::add_registered_commands(app);
   try {
