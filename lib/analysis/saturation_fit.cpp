@@ -214,7 +214,9 @@ SaturationFit fit_side(SaturationFit r, std::span<const double> time, std::span<
   bool stable = false;
   for (int it = 1; it <= options.max_window_iterations && !stable; ++it) {
     std::vector<std::size_t> w = window_for(flux, r.distance, params, options, from_above);
-    if (w == previous) {
+    // Stable only once a window has been fitted: an empty first window equals the empty
+    // `previous` and would otherwise pass as stable with no window (r.window.front() below).
+    if (!previous.empty() && w == previous) {
       stable = true;
       break;
     }

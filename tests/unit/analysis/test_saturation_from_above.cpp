@@ -106,6 +106,22 @@ TEST(SaturationFromAbove, AFlatSeriesAfterALoneSpikeIsNoApproachFromAbove) {
   EXPECT_THROW((void)fit_saturation(s, above), std::invalid_argument);
 }
 
+TEST(SaturationFromAbove, ASpikeAtTheLastPointLeavesAnEmptyWindowNotACrash) {
+  // From above, the window starts after the last point at or above 1.2 Q_s. When that is the
+  // run's last point (intermittent transport near threshold: a bootstrap replicate of three
+  // samples at u* = 0.2-0.35 m/s ended so), the first window is empty. It used to equal the
+  // empty "previous window" and pass as stable, and the fit then read the first point of an
+  // empty window (a segfault in the full sweep's analysis). Now: window_too_small.
+  auto s = make_sample(3.0, [](double) { return 1.0; }, 0.0, nullptr);
+  s.flux.back() *= 2.0;
+  SaturationFitOptions above;
+  above.approach = Approach::from_above;
+  const SaturationFit f = fit_saturation(s, above);
+  EXPECT_EQ(f.status, SaturationStatus::window_too_small) << f.message;
+  EXPECT_EQ(f.window_points, 0);
+  EXPECT_FALSE(f.ok());
+}
+
 TEST(SaturationFromAbove, ModelGradientMatchesCentralDifferences) {
   const FitModel m = saturation_model(true);
   const std::vector<double> b{0.02, -0.1, 1.0};
