@@ -103,7 +103,9 @@ def figure2(folder, fits, name="fig2"):
     lo = np.array([p["saturation_fit"]["L_s"]["ci_low"] for p in pts])
     hi = np.array([p["saturation_fit"]["L_s"]["ci_high"] for p in pts])
     boot = [p["saturation_fit"].get("bootstrap") for p in pts]
-    fig, ax = plt.subplots(figsize=(6.0, 4.5))
+    # L_s against V_s^2/g (the paper's inset) is a panel of its own, to the right: drawn inside
+    # the main axes it hid the points at low u*, where L_s from above is large.
+    fig, (ax, inset) = plt.subplots(1, 2, figsize=(9.0, 4.5), gridspec_kw={"width_ratios": [2, 1]})
     # A fit on a nearly flat, noisy curve can have an interval many orders wider than L_s:
     # such points are drawn open, without that bar (it would only run off the axes).
     bounded = (hi - lo) < 3 * np.nanmax(ls)
@@ -141,20 +143,21 @@ def figure2(folder, fits, name="fig2"):
     ax.set_ylabel(r"saturation length $L_s$ [mm]")
     # Below the axes: inside, the legend hid points whatever corner it took.
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, fontsize=8, frameon=False)
-    fig.subplots_adjust(bottom=0.27)
-    inset = fig.add_axes([0.22, 0.55, 0.3, 0.28])  # upper left: the data rise to the right
+    fig.subplots_adjust(bottom=0.27, wspace=0.3)
     vs = np.array([p["V_s"]["value"] for p in pts])
-    inset.errorbar(vs[bounded] ** 2 / G * 1e3, 1e3 * ls[bounded], yerr=yerr[:, bounded], fmt="ko", ms=3)
-    inset.plot(vs[~bounded] ** 2 / G * 1e3, 1e3 * ls[~bounded], "o", ms=3, mfc="white", mec="k")
+    # The same markers as the main panel; points without a bounded interval are left out here.
+    for k, fmt in ((bounded & ~above, "ko"), (bounded & above, "k^")):
+        if k.any():
+            inset.errorbar(vs[k] ** 2 / G * 1e3, 1e3 * ls[k], yerr=yerr[:, k], fmt=fmt, ms=4, capsize=2)
     if sweep.get("alpha"):
         al = sweep["alpha"]["value"]
         xx = np.linspace(0, (vs ** 2 / G).max() * 1.05, 50)
-        inset.plot(xx * 1e3, 1e3 * al * xx, "k-", lw=0.8, label=rf"$\alpha$ = {al:.2f}")
-        inset.legend(fontsize=7, loc="upper left")
+        inset.plot(xx * 1e3, 1e3 * al * xx, "k-", lw=0.8, label=rf"$\alpha$ = {al:.2f} (fit to $u_* > 4 u_t$)")
+        inset.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), fontsize=8, frameon=False)
     inset.set_ylim(ax.get_ylim())
-    inset.set_xlabel(r"$V_s^2/g$ [mm]", fontsize=7)
-    inset.set_ylabel(r"$L_s$ [mm]", fontsize=7)
-    inset.tick_params(labelsize=7)
+    inset.set_xlabel(r"$V_s^2/g$ [mm]")
+    inset.set_ylabel(r"$L_s$ [mm]")
+    inset.set_title(r"$L_s = \alpha V_s^2/g$ (Fig. 2 inset)", fontsize=9)
     ax.set_title(f"'above the bed' = {fits['selection']}", fontsize=9)
     for ext in ("png", "pdf"):
         fig.savefig(folder / f"{name}.{ext}", dpi=150)

@@ -7,6 +7,7 @@
 #include <gsl/gsl_vector.h>
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <fmt/core.h>
@@ -32,7 +33,19 @@ struct Problem {
   std::span<const double> x, y, sigma;
   std::size_t p;
   std::string error;  // first exception thrown by the model (C frames must not unwind)
+  // With model->batch: the values and Jacobian at `cached_at` (the last residual evaluation).
+  std::vector<double> cached_at, values, jacobian;
 };
+
+// Fills the batch cache at `b` unless it already holds it.
+void evaluate_batch(Problem& pr, std::span<const double> b) {
+  if (!pr.cached_at.empty() && std::equal(b.begin(), b.end(), pr.cached_at.begin())) return;
+  pr.cached_at.clear();  // invalid while the model runs (it may throw)
+  pr.values.resize(pr.x.size());
+  pr.jacobian.resize(pr.x.size() * pr.p);
+  pr.model->batch(b, pr.x, pr.values, pr.jacobian);
+  pr.cached_at.assign(b.begin(), b.end());
+}
 
 double inverse_sigma(const Problem& pr, std::size_t i) {
   return pr.sigma.empty() ? 1.0 : 1.0 / pr.sigma[i];
@@ -44,6 +57,12 @@ int residual_callback(const gsl_vector* params, void* data, gsl_vector* f) {
   auto& pr = *static_cast<Problem*>(data);
   const std::span<const double> b(params->data, pr.p);
   try {
+    if (pr.model->batch) {
+      evaluate_batch(pr, b);
+      for (std::size_t i = 0; i < pr.x.size(); ++i)
+        gsl_vector_set(f, i, (pr.values[i] - pr.y[i]) * inverse_sigma(pr, i));
+      return GSL_SUCCESS;
+    }
     for (std::size_t i = 0; i < pr.x.size(); ++i)
       gsl_vector_set(f, i, (pr.model->value(b, pr.x[i]) - pr.y[i]) * inverse_sigma(pr, i));
   } catch (const std::exception& e) {
@@ -58,6 +77,13 @@ int jacobian_callback(const gsl_vector* params, void* data, gsl_matrix* jac) {
   const std::span<const double> b(params->data, pr.p);
   std::vector<double> grad(pr.p);
   try {
+    if (pr.model->batch) {
+      evaluate_batch(pr, b);
+      for (std::size_t i = 0; i < pr.x.size(); ++i)
+        for (std::size_t k = 0; k < pr.p; ++k)
+          gsl_matrix_set(jac, i, k, pr.jacobian[i * pr.p + k] * inverse_sigma(pr, i));
+      return GSL_SUCCESS;
+    }
     for (std::size_t i = 0; i < pr.x.size(); ++i) {
       pr.model->gradient(b, pr.x[i], grad);
       for (std::size_t k = 0; k < pr.p; ++k)
@@ -224,7 +250,7 @@ FitSummary fit_curve(const FitModel& model, std::span<const double> x, std::span
   }
 
   const std::size_t n = x.size(), p = initial.size();
-  Problem pr{&model, x, y, sigma, p, {}};
+  Problem pr{&model, x, y, sigma, p, {}, {}, {}, {}};
   gsl_multifit_nlinear_fdf fdf{};
   fdf.f = residual_callback;
   fdf.df = model.gradient ? jacobian_callback : nullptr;

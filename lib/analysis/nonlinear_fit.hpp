@@ -21,11 +21,22 @@ using ModelFunction = std::function<double(std::span<const double> params, doubl
 using ModelGradient =
     std::function<void(std::span<const double> params, double x, std::span<double> gradient)>;
 
+/// Values at every abscissa, and the Jacobian (row-major, points × params) into `jacobian`.
+using ModelBatch = std::function<void(std::span<const double> params, std::span<const double> x,
+                                      std::span<double> values, std::span<double> jacobian)>;
+
 /// A model to fit. Without a gradient the Jacobian comes from central finite differences
 /// (second order, so standard errors keep about ten digits; forward differences keep ~7).
 struct FitModel {
   ModelFunction value;
   ModelGradient gradient;  ///< optional
+  /// Optional: value and gradient at all points in one call, giving exactly their bits (without
+  /// a gradient only its values are used, and the Jacobian comes from finite differences of
+  /// them). The fit then evaluates the model once per point and trial parameters: GSL
+  /// asks for the Jacobian at the point whose residuals it has just accepted, and a model
+  /// whose value and gradient share a factor (an exponential) computed it twice (the
+  /// bootstraps' fits spent a third of their time in exp and in per-point calls).
+  ModelBatch batch;
 };
 
 /// GSL's trust-region subproblem methods (gsl_multifit_nlinear_trs_*).

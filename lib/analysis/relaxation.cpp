@@ -25,14 +25,26 @@ std::size_t stays_within_from(std::span<const double> x, double saturated, doubl
 }
 
 // X(t) = X_s − B exp(−λ (t − t_w)) with parameters (X_s, B, λ); t is passed as t − t_w.
+// ∂X/∂X_s = 1, ∂X/∂B = −e, ∂X/∂λ = B s e with e = exp(−λ s).
+inline void relaxation_gradient(std::span<const double> p, double s, double e, double* g) {
+  g[0] = 1.0;
+  g[1] = -e;
+  g[2] = p[1] * s * e;
+}
+
 FitModel relaxation_model() {
   FitModel m;
   m.value = [](std::span<const double> p, double s) { return p[0] - p[1] * std::exp(-p[2] * s); };
   m.gradient = [](std::span<const double> p, double s, std::span<double> g) {
-    const double e = std::exp(-p[2] * s);
-    g[0] = 1.0;
-    g[1] = -e;
-    g[2] = p[1] * s * e;
+    relaxation_gradient(p, s, std::exp(-p[2] * s), g.data());
+  };
+  m.batch = [](std::span<const double> p, std::span<const double> s, std::span<double> values,
+               std::span<double> jacobian) {
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const double e = std::exp(-p[2] * s[i]);
+      values[i] = p[0] - p[1] * e;
+      relaxation_gradient(p, s[i], e, &jacobian[3 * i]);
+    }
   };
   return m;
 }

@@ -89,22 +89,41 @@ std::vector<double> initial_guess(std::span<const double> x, std::span<const dou
 // the exponent is below a few units, so the cap changes nothing there.
 constexpr double kMaxExponent = 50.0;
 
+namespace {
+// e = exp(−(X − x_0)/L_s), the exponent capped (above); the one place the model computes it.
+struct SaturationTerm {
+  double e;
+  bool capped;
+};
+inline SaturationTerm saturation_term(std::span<const double> b, double x) {
+  const double exponent = -(x - b[1]) / b[2];
+  const bool capped = !(exponent < kMaxExponent);
+  return {std::exp(capped ? kMaxExponent : exponent), capped};
+}
+// With s = ∓1 (below/above): Q = Q_s (1 + s e), ∂Q/∂Q_s = 1 + s e, ∂Q/∂x_0 = s Q_s e/L_s,
+// ∂Q/∂L_s = s Q_s e (X − x_0)/L_s²; past the cap e is constant and only ∂Q/∂Q_s remains.
+inline void saturation_gradient(double s, std::span<const double> b, double x, SaturationTerm t, double* g) {
+  g[0] = 1.0 + s * t.e;
+  g[1] = t.capped ? 0.0 : s * b[0] * t.e / b[2];
+  g[2] = t.capped ? 0.0 : s * b[0] * t.e * (x - b[1]) / (b[2] * b[2]);
+}
+}  // namespace
+
 FitModel saturation_model(bool from_above) {
   // s = −1: Eq. (5), the approach from below; s = +1: the approach from above.
   const double s = from_above ? 1.0 : -1.0;
   FitModel m;
-  m.value = [s](std::span<const double> b, double x) {
-    return b[0] * (1.0 + s * std::exp(std::min(kMaxExponent, -(x - b[1]) / b[2])));
-  };
-  // With e = exp(−(X − x_0)/L_s): ∂Q/∂Q_s = 1 + s e, ∂Q/∂x_0 = s Q_s e/L_s,
-  // ∂Q/∂L_s = s Q_s e (X − x_0)/L_s²; past the cap e is constant and only ∂Q/∂Q_s remains.
+  m.value = [s](std::span<const double> b, double x) { return b[0] * (1.0 + s * saturation_term(b, x).e); };
   m.gradient = [s](std::span<const double> b, double x, std::span<double> g) {
-    const double exponent = -(x - b[1]) / b[2];
-    const bool capped = !(exponent < kMaxExponent);
-    const double e = std::exp(capped ? kMaxExponent : exponent);
-    g[0] = 1.0 + s * e;
-    g[1] = capped ? 0.0 : s * b[0] * e / b[2];
-    g[2] = capped ? 0.0 : s * b[0] * e * (x - b[1]) / (b[2] * b[2]);
+    saturation_gradient(s, b, x, saturation_term(b, x), g.data());
+  };
+  m.batch = [s](std::span<const double> b, std::span<const double> x, std::span<double> values,
+                std::span<double> jacobian) {
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const SaturationTerm t = saturation_term(b, x[i]);
+      values[i] = b[0] * (1.0 + s * t.e);
+      saturation_gradient(s, b, x[i], t, &jacobian[3 * i]);
+    }
   };
   return m;
 }

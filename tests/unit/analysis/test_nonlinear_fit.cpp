@@ -358,3 +358,75 @@ TEST(NonlinearFit, ParallelFitsAreIdenticalToSequentialOnes) {
       EXPECT_EQ(sequential[i].standard_errors[k], parallel[i].standard_errors[k]);
     }
 }
+
+namespace {
+// decay_model with its analytic gradient, and the same as one batch that counts its calls.
+FitModel decay_model_with_gradient() {
+  FitModel m = decay_model();
+  m.gradient = [](std::span<const double> b, double x, std::span<double> g) {
+    const double e = std::exp(-x / b[1]);
+    g[0] = e;
+    g[1] = b[0] * e * x / (b[1] * b[1]);
+    g[2] = 1.0;
+  };
+  return m;
+}
+FitModel decay_model_batched(int& calls) {
+  FitModel m = decay_model_with_gradient();
+  m.batch = [&calls, value = m.value, gradient = m.gradient](std::span<const double> b, std::span<const double> x,
+                                                              std::span<double> values, std::span<double> jacobian) {
+    ++calls;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      values[i] = value(b, x[i]);
+      gradient(b, x[i], jacobian.subspan(3 * i, 3));
+    }
+  };
+  return m;
+}
+}  // namespace
+
+TEST(NonlinearFit, BatchedModelGivesThePointwiseFitBitForBitWithOneEvaluationPerTrial) {
+  std::vector<double> x, y;
+  synthetic_decay(20150101, x, y);
+  std::vector<double> sigma(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) sigma[i] = decay_noise * (1.0 + 0.1 * static_cast<double>(i % 3));
+  const std::vector<double> start{1.0, 1.0, 0.0};
+  int calls = 0;
+  for (const auto& s : {std::vector<double>{}, sigma}) {  // unweighted and weighted
+    const FitSummary pointwise = fit_curve(decay_model_with_gradient(), x, y, s, start);
+    calls = 0;
+    const FitSummary batched = fit_curve(decay_model_batched(calls), x, y, s, start);
+    ASSERT_TRUE(pointwise.ok()) << pointwise.message;
+    ASSERT_EQ(batched.status, pointwise.status) << batched.message;
+    EXPECT_EQ(batched.iterations, pointwise.iterations);
+    EXPECT_EQ(batched.chi_square, pointwise.chi_square);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(batched.estimates[k], pointwise.estimates[k]) << k;
+      EXPECT_EQ(batched.standard_errors[k], pointwise.standard_errors[k]) << k;
+    }
+    // The Jacobian comes from the residuals' evaluation at the same parameters: at most one
+    // batch call per residual evaluation (fewer where GSL asks twice for the same point), and
+    // none for the Jacobians.
+    EXPECT_LE(calls, batched.function_evaluations);
+    EXPECT_GT(batched.jacobian_evaluations, 1);
+  }
+}
+
+TEST(NonlinearFit, BatchWithoutGradientGivesTheFiniteDifferenceFitBitForBit) {
+  std::vector<double> x, y;
+  synthetic_decay(20150101, x, y);
+  const std::vector<double> start{1.0, 1.0, 0.0};
+  int calls = 0;
+  FitModel batched = decay_model_batched(calls);
+  batched.gradient = nullptr;  // only the batch's values are used
+  const FitSummary pointwise = fit_curve(decay_model(), x, y, {}, start);
+  const FitSummary b = fit_curve(batched, x, y, {}, start);
+  ASSERT_TRUE(pointwise.ok()) << pointwise.message;
+  ASSERT_EQ(b.status, pointwise.status) << b.message;
+  EXPECT_EQ(b.jacobian_evaluations, 0);  // finite differences
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(b.estimates[k], pointwise.estimates[k]) << k;
+    EXPECT_EQ(b.standard_errors[k], pointwise.standard_errors[k]) << k;
+  }
+  EXPECT_GT(calls, 0);
+}

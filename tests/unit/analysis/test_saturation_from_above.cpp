@@ -141,3 +141,26 @@ TEST(SaturationFromAbove, ModelGradientMatchesCentralDifferences) {
   }
   EXPECT_DOUBLE_EQ(m.value(b, b[1]), 2.0 * b[0]);  // Q = 2 Q_s at X = x_0
 }
+
+TEST(SaturationModel, BatchGivesTheBitsOfValueAndGradientOnBothSidesAndPastTheCap) {
+  // The fit uses the batch and reports with value(): they must agree to the bit, including
+  // where the exponent is capped (L_s near zero) or not a number (L_s = 0 at X = x_0).
+  const std::vector<std::vector<double>> params{{0.02, -0.1, 1.0}, {0.02, -0.1, 1e-3}, {0.02, 0.5, 0.0}};
+  const std::vector<double> x{-0.5, -0.1, 0.0, 0.3, 2.0, 40.0};
+  for (const bool from_above : {false, true}) {
+    const FitModel m = saturation_model(from_above);
+    ASSERT_TRUE(m.batch);
+    for (const auto& b : params) {
+      std::vector<double> values(x.size()), jacobian(3 * x.size()), g(3);
+      m.batch(b, x, values, jacobian);
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        const double v = m.value(b, x[i]);
+        EXPECT_TRUE(v == values[i] || (std::isnan(v) && std::isnan(values[i]))) << x[i];
+        m.gradient(b, x[i], g);
+        for (std::size_t k = 0; k < 3; ++k)
+          EXPECT_TRUE(g[k] == jacobian[3 * i + k] || (std::isnan(g[k]) && std::isnan(jacobian[3 * i + k])))
+              << "x " << x[i] << " component " << k;
+      }
+    }
+  }
+}
