@@ -21,6 +21,7 @@
 #include "movie.hpp"
 #include "reproduce_folder.hpp"
 #include "reproduction/analysis_plan.hpp"
+#include "reproduction/reproduction_plan.hpp"
 #include "reproduction/summaries.hpp"
 #include "reproduction/threshold_report.hpp"
 #include "sim/bed_preparation.hpp"
@@ -49,31 +50,6 @@ struct ReproduceArgs {
   bool json = false;
   bool force = false;
 };
-
-struct Preset {
-  std::vector<double> shear_velocities;
-  int samples;
-  double end_time;  // [s]
-  // The threshold's descent (issue 13): from the sweep's saturated states at descent_start,
-  // steps of lower u*, each continuing the previous step's final states.
-  double descent_start;                // [m/s] a u* of the sweep
-  std::vector<double> descent_steps;   // [m/s] decreasing
-  double descent_step_time;            // [s]
-  int descent_samples;                 // the first this many samples of descent_start
-};
-
-Preset preset_named(const std::string& name) {
-  // u* from 0.2 m/s: where transport started from rest stops (issue 13). The descent's steps
-  // last 1 s: a few relaxation times L_s/V_s at low wind (0.1-0.3 s) plus the 0.25 s window of
-  // the sustains-transport verdict, a third of a run from rest. All 15 samples descend, so a
-  // surviving fraction is resolved to 1/15. The descent stops at the first step without transport.
-  if (name == "full")
-    return {{0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8}, 15, 3.0,
-            0.5, {0.45, 0.4, 0.35, 0.3, 0.25, 0.2, 0.15, 0.1}, 1.0, 15};
-  // A pipeline check in a few minutes: short runs that show the start of transport only.
-  if (name == "quick") return {{0.6, 1.2}, 3, 0.25, 0.6, {0.5, 0.4}, 0.1, 3};
-  throw std::invalid_argument(fmt::format("--preset = '{}': choose 'full' or 'quick'", name));
-}
 
 void run_plots(const std::filesystem::path& folder) {
   const std::string script = std::string(SALTATION_SOURCE_DIR) + "/scripts/plot_figures.py";
@@ -123,92 +99,43 @@ ensemble::JobsResult simulate_and_reduce(const ensemble::SweepPlan& all, const s
   return result;
 }
 
-// 2c. The threshold's descent (issue 13): its plan from the sweep's samples at the start u*.
-std::optional<ensemble::DescentPlan> descent_plan(const ensemble::SweepPlan& sweep, const sim::SimulationConfig& base,
-                                   const Preset& preset, const ReproduceArgs& args, std::size_t stream_block) {
-  ensemble::DescentPlan d;
-  d.folder = sweep.folder;
-  d.stream_block = stream_block;
-  const double start = preset.descent_start;
-  const auto point = std::find_if(sweep.points.begin(), sweep.points.end(), [&](const auto& p) {
-    return std::abs(p.config.wind.shear_velocity - start) < 1e-9;
-  });
-  if (point == sweep.points.end() && args.descent_steps.empty()) {
-    fmt::print("descent: skipped, the sweep has no u* = {} m/s to start from\n", start);
-    return std::nullopt;
-  }
-  if (point == sweep.points.end())
-    throw std::invalid_argument(fmt::format("the descent starts from u* = {} m/s, which the sweep does not have (add it "
-                                            "to --shear-velocities, or --no-descent)", start));
-  const auto files = ensemble::sample_files(sweep, *point);
-  const std::size_t n = std::min<std::size_t>(files.size(), static_cast<std::size_t>(
-                                                                args.descent_samples > 0 ? args.descent_samples : preset.descent_samples));
-  d.start_files.assign(files.begin(), files.begin() + static_cast<std::ptrdiff_t>(n));
-  for (double u : args.descent_steps.empty() ? preset.descent_steps : args.descent_steps) {
-    sim::SimulationConfig c = base;
-    c.wind.shear_velocity = u;
-    c.time.end_time = args.descent_step_time > 0 ? args.descent_step_time : preset.descent_step_time;
-    sim::require_valid(c);
-    d.steps.push_back(c);
-  }
-  if (const auto p = d.validate(); !p.empty()) throw std::invalid_argument("--descent-steps: " + p.front());
-  return d;
-}
-
+// Collective: every rank runs its share of each step; rank 0 reports.
 void run_descent_stage(const ensemble::DescentPlan& plan, const std::filesystem::path& bed_file, int threads,
-                       const analysis::SustainOptions& sustain) {
+                       const analysis::SustainOptions& sustain, ensemble::Communicator& comm) {
   auto provenance_of = [](const sim::SimulationConfig& c) { return app::make_provenance(c); };
-  app::ProgressPrinter progress("descent");
+  const std::string label = comm.size() > 1 ? fmt::format("descent (rank 0 of {})", comm.size()) : "descent";
+  app::ProgressPrinter progress(label);
   ensemble::JobsOptions options;
   options.threads = threads;
   options.stop_requested = &app::install_stop_handlers();
-  options.progress = [&](const ensemble::JobsProgress& p) {
-    progress.update(p.fraction, fmt::format("{}/{} samples of this step done", p.finished, p.total));
-  };
+  if (comm.rank() == 0)
+    options.progress = [&](const ensemble::JobsProgress& p) {
+      progress.update(p.fraction, fmt::format("{}/{} samples of this step done", p.finished, p.total));
+    };
   const auto r = ensemble::run_descent(plan, sim::load_bed(bed_file), options, provenance_of,
                                        [&](std::size_t, const std::vector<std::filesystem::path>& files) {
                                          return reproduction::any_sustains(files, sustain);
-                                       });
+                                       },
+                                       comm);
   if (!r.errors.empty()) {
     std::string msg = fmt::format("{} descent sample(s) failed:", r.errors.size());
     for (const auto& e : r.errors) msg += "\n  - " + e;
-    throw std::runtime_error(msg);
+    throw ensemble::CollectiveError(msg);  // every rank has the same list
   }
   if (r.interrupted) {
-    progress.finish("interrupted: finished samples are kept; run the same command again to continue");
-    std::exit(130);
+    if (comm.rank() == 0)
+      progress.finish("interrupted: finished samples are kept; run the same command again to continue");
+    throw CLI::RuntimeError(130);  // main() returns it, after MPI_Finalize
   }
-  progress.finish(fmt::format("{} steps down to u* = {} m/s{}", r.steps_done,
-                              r.steps_done > 0 ? plan.steps[r.steps_done - 1].wind.shear_velocity : 0.0,
-                              r.transport_died ? ", where transport died" : ""));
-}
-
-// The threshold report's points: the sweep's u* (from rest) and the descent's finished steps.
-std::vector<reproduction::ThresholdPoint> threshold_points(const ensemble::SweepPlan& sweep) {
-  std::vector<reproduction::ThresholdPoint> out;
-  for (const auto& p : sweep.points) {
-    // The plan's paths are relative to the working directory (a relative --out), the
-    // report's to the results folder: make them absolute.
-    auto files = ensemble::sample_files(sweep, p);
-    for (auto& f : files) f = std::filesystem::absolute(f);
-    if (!std::all_of(files.begin(), files.end(), [](const auto& f) { return std::filesystem::exists(f); })) continue;
-    out.push_back({p.label, p.config.wind.shear_velocity, files});
-  }
-  return out;
-}
-
-std::vector<reproduction::ThresholdPoint> descent_points(const ensemble::DescentPlan& plan) {
-  std::vector<reproduction::ThresholdPoint> out;
-  for (std::size_t j = 0; j < plan.steps.size(); ++j) {
-    const auto step = threshold_points(ensemble::descent_step(plan, j));
-    out.insert(out.end(), step.begin(), step.end());
-  }
-  return out;
+  if (comm.rank() == 0)
+    progress.finish(fmt::format("{} steps down to u* = {} m/s{}", r.steps_done,
+                                r.steps_done > 0 ? plan.steps[r.steps_done - 1].wind.shear_velocity : 0.0,
+                                r.transport_died ? ", where transport died" : ""));
 }
 
 void reproduce(const ReproduceArgs& args) {
   const auto wall_start = std::chrono::steady_clock::now();
-  const Preset preset = preset_named(args.preset);
+  const reproduction::Preset preset = reproduction::preset_named(args.preset);
   sim::SimulationConfig base = app::config_from(args.config, args.overrides);
   base.time.end_time = args.end_time > 0 ? args.end_time : preset.end_time;
   const std::size_t samples = static_cast<std::size_t>(args.samples > 0 ? args.samples : preset.samples);
@@ -269,16 +196,19 @@ void reproduce(const ReproduceArgs& args) {
                                              f.string()));
   } else {
     result = simulate_and_reduce(all, bed_file, threads, wall_start, comm);
-    if (comm.rank() != 0) return;
   }
   const analysis::SustainOptions sustain;  // the documented default criterion
   std::optional<ensemble::DescentPlan> descent;
   if (!args.no_descent) {
     // Its own stream block after the sweep's and the time-step check's (labels only: nothing is launched).
-    descent = descent_plan(plan, base, preset, args, shear.size() + 1);
-    if (descent && !args.analysis_only) run_descent_stage(*descent, bed_file, threads, sustain);
+    descent = reproduction::descent_plan(plan, base, preset, {args.descent_steps, args.descent_step_time, args.descent_samples},
+                                         shear.size() + 1);
+    if (!descent && comm.rank() == 0)
+      fmt::print("descent: skipped, the sweep has no u* = {} m/s to start from\n", preset.descent_start);
+    if (descent && !args.analysis_only) run_descent_stage(*descent, bed_file, threads, sustain, comm);
   }
-  const auto rest_points = threshold_points(plan);
+  if (comm.rank() != 0) return;  // the analysis and its outputs are rank 0's
+  const auto rest_points = reproduction::threshold_points(plan);
 
   // 3. Ensemble averages (above), fits, tables, figures.
   const auto analysis_start = std::chrono::steady_clock::now();
@@ -299,7 +229,7 @@ void reproduce(const ReproduceArgs& args) {
   nlohmann::json fits = reproduction::analyse_sweep(inputs);
   reproduction::ThresholdFitRange range{0.0, args.threshold_fit_max};
   fits["threshold"] = reproduction::threshold_report(
-      folder, rest_points, descent ? descent_points(*descent) : std::vector<reproduction::ThresholdPoint>{},
+      folder, rest_points, descent ? reproduction::descent_points(*descent) : std::vector<reproduction::ThresholdPoint>{},
       descent ? preset.descent_start : NAN, fits["points"], range,
       inputs.air_density, inputs.gravity, sustain);
   const auto now = std::chrono::steady_clock::now();

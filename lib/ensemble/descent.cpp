@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "ensemble/ranked_jobs.hpp"
 #include "ensemble/reduction.hpp"
 
 namespace saltation::ensemble {
@@ -43,15 +44,24 @@ std::vector<Job> descent_jobs(const DescentPlan& plan, std::size_t step,
 DescentResult run_descent(
     const DescentPlan& plan, const sim::PreparedBed& bed, const JobsOptions& options,
     const std::function<sim::Provenance(const sim::SimulationConfig&)>& provenance_of,
-    const std::function<bool(std::size_t, const std::vector<std::filesystem::path>&)>& transport_left) {
+    const std::function<bool(std::size_t, const std::vector<std::filesystem::path>&)>& transport_left,
+    Communicator& comm) {
   if (const auto p = plan.validate(); !p.empty()) throw std::invalid_argument("invalid DescentPlan: " + p.front());
-  for (const auto& f : plan.start_files)
-    if (!std::filesystem::exists(f))
-      throw std::runtime_error(fmt::format("descent: the start state {} does not exist (run the sweep first)",
-                                           f.string()));
+  // Rank 0's look at the disk, for everyone (as run_jobs_on_ranks): every rank throws alike.
+  std::string missing;
+  if (comm.rank() == 0)
+    for (const auto& f : plan.start_files)
+      if (!std::filesystem::exists(f)) {
+        missing = f.string();
+        break;
+      }
+  missing = comm.broadcast(missing);
+  if (!missing.empty())
+    throw CollectiveError(fmt::format("descent: the start state {} does not exist (run the sweep first)", missing));
   DescentResult out;
   for (std::size_t j = 0; j < plan.steps.size(); ++j) {
-    const JobsResult r = run_jobs(descent_jobs(plan, j, provenance_of), bed, options);
+    // The totals over all ranks, the same on every rank: they all return here together.
+    const JobsResult r = run_jobs_on_ranks(descent_jobs(plan, j, provenance_of), bed, options, comm);
     out.completed += r.completed;
     out.skipped += r.skipped;
     out.errors.insert(out.errors.end(), r.errors.begin(), r.errors.end());
@@ -62,16 +72,30 @@ DescentResult run_descent(
     }
     const SweepPlan step = descent_step(plan, j);
     const auto files = sample_files(step, step.points[0]);
-    const auto ensemble = ensemble_file(step, step.points[0]);
-    std::filesystem::create_directories(ensemble.parent_path());
-    if (!std::filesystem::exists(ensemble)) reduce_samples(files, ensemble, provenance_of(step.points[0].config));
+    std::string left(1, '0');
+    if (comm.rank() == 0) {
+      const auto ensemble = ensemble_file(step, step.points[0]);
+      std::filesystem::create_directories(ensemble.parent_path());
+      if (!std::filesystem::exists(ensemble)) reduce_samples(files, ensemble, provenance_of(step.points[0].config));
+      if (transport_left(j, files)) left[0] = '1';
+    }
+    // Also the barrier after rank 0's reduction: the next step's samples start from these files.
+    left = comm.broadcast(left);
     out.steps_done = j + 1;
-    if (!transport_left(j, files)) {
+    if (left != std::string(1, '1')) {
       out.transport_died = true;
       break;
     }
   }
   return out;
+}
+
+DescentResult run_descent(
+    const DescentPlan& plan, const sim::PreparedBed& bed, const JobsOptions& options,
+    const std::function<sim::Provenance(const sim::SimulationConfig&)>& provenance_of,
+    const std::function<bool(std::size_t, const std::vector<std::filesystem::path>&)>& transport_left) {
+  SingleProcess alone;
+  return run_descent(plan, bed, options, provenance_of, transport_left, alone);
 }
 
 }  // namespace saltation::ensemble

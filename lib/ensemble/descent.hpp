@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "ensemble/communicator.hpp"
 #include "ensemble/job_runner.hpp"
 #include "ensemble/sweep.hpp"
 
@@ -49,10 +50,21 @@ struct DescentResult {
   std::vector<std::string> errors;
 };
 
-/// Runs the steps in order (the samples of one step in parallel), reduces each finished step
-/// to its ensemble file and asks `transport_left(step, sample files)` whether any sample
-/// still sustains transport; the first step where none does is the last one run. Steps
-/// already on disk are skipped, so a rerun continues an interrupted descent.
+/// Runs the steps in order (the samples of one step in parallel, shared among the ranks as
+/// the sweep's: run_jobs_on_ranks), reduces each finished step to its ensemble file (rank 0)
+/// and asks `transport_left(step, sample files)` (rank 0, its answer broadcast) whether any
+/// sample still sustains transport; the first step where none does is the last one run.
+/// Steps already on disk are skipped, so a rerun continues an interrupted descent. Collective:
+/// every rank calls it, and every rank returns the same result. The ranks share a filesystem
+/// (as the sweep's): each step starts from files other ranks wrote. The results do not depend
+/// on the number of ranks or threads.
+[[nodiscard]] DescentResult run_descent(
+    const DescentPlan& plan, const sim::PreparedBed& bed, const JobsOptions& options,
+    const std::function<sim::Provenance(const sim::SimulationConfig&)>& provenance_of,
+    const std::function<bool(std::size_t, const std::vector<std::filesystem::path>&)>& transport_left,
+    Communicator& comm);
+
+/// The same in this process alone.
 [[nodiscard]] DescentResult run_descent(
     const DescentPlan& plan, const sim::PreparedBed& bed, const JobsOptions& options,
     const std::function<sim::Provenance(const sim::SimulationConfig&)>& provenance_of,

@@ -1,8 +1,9 @@
 # The reproduction of the paper's Figures 1-2: the analysis plan over a sweep's ensemble
 # files and the tables it writes (scripts/plot_figures.py draws the figures from fits.json):
 # the fits for every counting definition, the transport base, the relaxation report
-# (issue 12) and the threshold report (issue 13).
+# (issue 12) and the threshold report (issue 13); and what is run: the presets and the
+# threshold's descent planned from the sweep (reproduction_plan).
 saltation_add_component(reproduction SOURCES analysis_plan.cpp summaries.cpp counting_selections.cpp
-  transport_base_report.cpp relaxation_report.cpp threshold_report.cpp
-  PUBLIC_DEPS nlohmann_json::nlohmann_json saltation::analysis
+  transport_base_report.cpp relaxation_report.cpp threshold_report.cpp reproduction_plan.cpp
+  PUBLIC_DEPS nlohmann_json::nlohmann_json saltation::analysis saltation::ensemble
   PRIVATE_DEPS saltation::io saltation::sim fmt::fmt)

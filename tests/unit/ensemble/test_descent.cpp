@@ -3,13 +3,16 @@
 // left" ends the descent, and a rerun finds everything done.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
+#include <mutex>
 
 #include "ensemble/descent.hpp"
 #include "io/h5_file.hpp"
 #include "sim/bed_preparation.hpp"
 #include "sim/run.hpp"
 #include "../small_box.hpp"
+#include "thread_ranks.hpp"
 
 using namespace saltation;
 
@@ -129,4 +132,86 @@ TEST(Descent, BadPlansAreRefusedWithTheReason) {
   EXPECT_THROW((void)ensemble::run_descent(plan, fx.bed, two_threads(), provenance_of,
                                            [](std::size_t, const auto&) { return true; }),
                std::runtime_error);
+}
+
+namespace {
+// Every step's final positions, sample by sample.
+std::vector<Eigen::MatrixXd> final_positions(const ensemble::DescentPlan& plan, std::size_t steps) {
+  std::vector<Eigen::MatrixXd> out;
+  for (std::size_t j = 0; j < steps; ++j) {
+    const auto step = ensemble::descent_step(plan, j);
+    for (const auto& f : ensemble::sample_files(step, step.points[0]))
+      out.push_back(io::H5File::open_read(f).read_matrix("/final_state/position"));
+  }
+  return out;
+}
+}  // namespace
+
+TEST(Descent, TwoRanksShareTheStepsAndWriteWhatOneProcessWrites) {
+  Fixture fx;
+  ensemble::JobsOptions one_thread;
+  one_thread.threads = 1;
+  const auto alone = ensemble::run_descent(fx.plan, fx.bed, one_thread, provenance_of,
+                                           [](std::size_t, const auto&) { return true; });
+  ASSERT_TRUE(alone.errors.empty()) << alone.errors.front();
+  const auto expected = final_positions(fx.plan, 2);
+  for (std::size_t j = 0; j < 2; ++j) {  // start again from the sweep's states
+    const auto step = ensemble::descent_step(fx.plan, j);
+    for (const auto& f : ensemble::sample_files(step, step.points[0])) std::filesystem::remove(f);
+    std::filesystem::remove(ensemble::ensemble_file(step, step.points[0]));
+  }
+  ensemble::fake::ThreadRanks world(2);
+  std::mutex m;
+  std::vector<ensemble::DescentResult> results(2);
+  std::vector<std::size_t> ran(2, 0);
+  std::atomic<int> asked{0};
+  world.run([&](ensemble::Communicator& comm) {
+    ensemble::JobsOptions o = one_thread;
+    std::size_t mine = 0;
+    o.progress = [&mine](const ensemble::JobsProgress& p) { mine = std::max(mine, p.finished); };
+    auto r = ensemble::run_descent(fx.plan, fx.bed, o, provenance_of,
+                                   [&](std::size_t, const auto&) {
+                                     ++asked;
+                                     return true;
+                                   },
+                                   comm);
+    std::lock_guard lock(m);
+    results[static_cast<std::size_t>(comm.rank())] = std::move(r);
+    ran[static_cast<std::size_t>(comm.rank())] = mine;
+  });
+  for (const auto& r : results) {
+    ASSERT_TRUE(r.errors.empty()) << r.errors.front();
+    EXPECT_EQ(r.steps_done, 2u);
+    EXPECT_EQ(r.completed, 4u);  // the totals over both ranks, on each
+  }
+  EXPECT_EQ(ran[0], 1u);  // each rank ran one of the two samples of the last step
+  EXPECT_EQ(ran[1], 1u);
+  EXPECT_EQ(asked.load(), 2);  // rank 0 alone decides, once per step
+  EXPECT_EQ(final_positions(fx.plan, 2), expected);  // bit for bit
+  for (std::size_t j = 0; j < 2; ++j) {
+    const auto step = ensemble::descent_step(fx.plan, j);
+    EXPECT_TRUE(std::filesystem::exists(ensemble::ensemble_file(step, step.points[0])));
+  }
+}
+
+TEST(Descent, RankZerosVerdictStopsEveryRank) {
+  Fixture fx;
+  ensemble::fake::ThreadRanks world(2);
+  std::mutex m;
+  std::vector<ensemble::DescentResult> results(2);
+  world.run([&](ensemble::Communicator& comm) {
+    ensemble::JobsOptions o;
+    o.threads = 1;
+    // Only rank 0 is asked; a rank that asked itself and said "yes" would run on alone.
+    auto r = ensemble::run_descent(fx.plan, fx.bed, o, provenance_of,
+                                   [&](std::size_t, const auto&) { return comm.rank() != 0; }, comm);
+    std::lock_guard lock(m);
+    results[static_cast<std::size_t>(comm.rank())] = std::move(r);
+  });
+  for (const auto& r : results) {
+    EXPECT_TRUE(r.transport_died);
+    EXPECT_EQ(r.steps_done, 1u);
+  }
+  const auto second = ensemble::descent_step(fx.plan, 1);
+  EXPECT_FALSE(std::filesystem::exists(ensemble::sample_files(second, second.points[0])[0]));
 }

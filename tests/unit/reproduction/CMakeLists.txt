@@ -1,3 +1,3 @@
-saltation_add_unit_test(test_reproduction SOURCES test_analysis_plan.cpp test_relaxation_report.cpp test_threshold_report.cpp
+saltation_add_unit_test(test_reproduction SOURCES test_analysis_plan.cpp test_relaxation_report.cpp test_threshold_report.cpp test_reproduction_plan.cpp
                         test_counting_selections.cpp
-                        DEPS saltation::reproduction saltation::io saltation::sim saltation::core)
+                        DEPS saltation::reproduction saltation::ensemble saltation::io saltation::sim saltation::core)

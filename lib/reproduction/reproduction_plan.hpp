@@ -1,0 +1,57 @@
+#pragma once
+// What `saltation reproduce` runs: the presets (the paper's sweep and a pipeline check), the
+// threshold's descent planned from the sweep's samples (issue 13), and which run files make
+// each point of the threshold report. The program only parses options into these and prints.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ensemble/descent.hpp"
+#include "ensemble/sweep.hpp"
+#include "reproduction/threshold_report.hpp"
+#include "sim/config.hpp"
+
+namespace saltation::reproduction {
+
+struct Preset {
+  std::vector<double> shear_velocities;  ///< [m/s]
+  int samples;                           ///< per u*
+  double end_time;                       ///< [s] simulated time per run
+  // The threshold's descent: from the sweep's saturated states at descent_start, steps of
+  // lower u*, each continuing the previous step's final states.
+  double descent_start;               ///< [m/s] a u* of the sweep
+  std::vector<double> descent_steps;  ///< [m/s] decreasing
+  double descent_step_time;           ///< [s]
+  int descent_samples;                ///< the first this many samples of descent_start
+};
+
+/// "full" (the paper's sweep) or "quick" (a pipeline check); throws std::invalid_argument
+/// naming the allowed values otherwise.
+[[nodiscard]] Preset preset_named(const std::string& name);
+
+/// What the command line may change in the preset's descent (0 or empty: the preset's).
+struct DescentOverrides {
+  std::vector<double> steps;  ///< [m/s]
+  double step_time = 0.0;     ///< [s]
+  int samples = 0;
+};
+
+/// The descent from the sweep's samples at preset.descent_start, in stream block
+/// `stream_block` (after the sweep's). Empty when the sweep has no such u* and no steps were
+/// asked for; throws std::invalid_argument when steps were asked for without it, or for steps
+/// that do not decrease.
+[[nodiscard]] std::optional<ensemble::DescentPlan> descent_plan(const ensemble::SweepPlan& sweep,
+                                                                const sim::SimulationConfig& base,
+                                                                const Preset& preset,
+                                                                const DescentOverrides& overrides,
+                                                                std::size_t stream_block);
+
+/// The threshold report's points from rest: the sweep's u* whose sample files all exist,
+/// with absolute paths (the plan's may be relative to the working directory).
+[[nodiscard]] std::vector<ThresholdPoint> threshold_points(const ensemble::SweepPlan& sweep);
+
+/// The descent's finished steps as threshold points, in order.
+[[nodiscard]] std::vector<ThresholdPoint> descent_points(const ensemble::DescentPlan& plan);
+
+}  // namespace saltation::reproduction
