@@ -107,6 +107,16 @@ const gsl_multifit_nlinear_trs* trust_region(TrustRegionMethod m) {
   return gsl_multifit_nlinear_trs_lm;
 }
 
+const gsl_multifit_nlinear_solver* linear_solver(LinearSolver s) {
+  switch (s) {
+    case LinearSolver::qr: return gsl_multifit_nlinear_solver_qr;
+    case LinearSolver::cholesky: return gsl_multifit_nlinear_solver_cholesky;
+    case LinearSolver::mcholesky: return gsl_multifit_nlinear_solver_mcholesky;
+    case LinearSolver::svd: return gsl_multifit_nlinear_solver_svd;
+  }
+  return gsl_multifit_nlinear_solver_qr;
+}
+
 struct WorkspaceDeleter {
   void operator()(gsl_multifit_nlinear_workspace* w) const { gsl_multifit_nlinear_free(w); }
 };
@@ -261,6 +271,7 @@ FitSummary fit_curve(const FitModel& model, std::span<const double> x, std::span
 
   gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
   params.trs = trust_region(options.method);
+  params.solver = linear_solver(options.solver);
   params.fdtype = GSL_MULTIFIT_NLINEAR_CTRDIFF;
   std::unique_ptr<gsl_multifit_nlinear_workspace, WorkspaceDeleter> w(
       gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, n, p));

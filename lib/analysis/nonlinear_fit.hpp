@@ -48,6 +48,14 @@ enum class TrustRegionMethod {
   subspace_2d,
 };
 
+/// GSL's linear solver for the trust-region step (gsl_multifit_nlinear_solver_*).
+enum class LinearSolver {
+  qr,          ///< QR with column pivoting of J (default: stable for ill-conditioned J)
+  cholesky,    ///< Cholesky of JᵀJ: no factorisation of the n × p Jacobian; squares the condition number
+  mcholesky,   ///< modified Cholesky of JᵀJ: as cholesky, and tolerates a near-singular JᵀJ
+  svd,         ///< SVD of J: the most robust, the slowest
+};
+
 /// How the parameter covariance is scaled.
 enum class CovarianceScaling {
   /// C = s² (JᵀWJ)⁻¹ with s² = χ²/(n − p): the errors are taken as relative weights and
@@ -59,6 +67,7 @@ enum class CovarianceScaling {
 
 struct FitOptions {
   TrustRegionMethod method = TrustRegionMethod::levenberg_marquardt;
+  LinearSolver solver = LinearSolver::qr;
   int max_iterations = 1000;   ///< [-] trust-region iterations
   /// [-] step tolerance: converged when |δp_i| ≤ xtol (|p_i| + xtol) for all i.
   double step_tolerance = 1e-12;

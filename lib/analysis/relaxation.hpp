@@ -25,7 +25,9 @@ struct RelaxationOptions {
   /// part of the plateau averages M_s, V_s, Q_s (PlateauOptions::tail_fraction).
   double tail_fraction = 1.0 / 3.0;
   int min_fit_points = 8;  ///< [-] fewer points in the rate's window: no rate
-  FitOptions fit;          ///< the least-squares settings (confidence level of the fit interval)
+  /// The least-squares settings (confidence level of the fit interval); Cholesky, as the
+  /// saturation fit's (saturation_fit.hpp) and for the same reason.
+  FitOptions fit = {.solver = LinearSolver::cholesky};
 
   [[nodiscard]] std::vector<std::string> validate() const;
 };

@@ -65,7 +65,12 @@ struct SaturationFitOptions {
   /// excess, e^{-ξ} from 0.1 down). Otherwise the exponential is fitted to a flat series
   /// after a lone spike above the window: status never_saturates.
   double min_start_excess = 0.5;
-  FitOptions fit;  ///< the nonlinear least-squares settings (confidence level included)
+  /// The nonlinear least-squares settings (confidence level included). The step's linear
+  /// solver is Cholesky, not QR: these fits run thousands of times in each bootstrap, and on
+  /// the interim sweep's 1.2 and 1.8 m/s analysis Cholesky took 29 % less CPU, with the same
+  /// status for every fit and every number within 2e-7 (relative) of QR's; this 3-parameter
+  /// model's JᵀJ is well conditioned, and the NIST StRD problems pass with it too.
+  FitOptions fit = {.solver = LinearSolver::cholesky};
 
   [[nodiscard]] std::vector<std::string> validate() const;
 };

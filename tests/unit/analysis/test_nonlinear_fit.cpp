@@ -58,11 +58,13 @@ constexpr double min_error_digits = 5.0;
 constexpr double min_rss_digits = 9.0;
 
 void check_nist(const std::string& file, const FitModel& model, const std::vector<double>& start,
-                const std::string& label, TrustRegionMethod method = TrustRegionMethod::levenberg_marquardt) {
+                const std::string& label, TrustRegionMethod method = TrustRegionMethod::levenberg_marquardt,
+                LinearSolver solver = LinearSolver::qr) {
   const NistProblem p = read_nist(file);
   ASSERT_EQ(p.certified.size(), start.size());
   FitOptions opt;
   opt.method = method;
+  opt.solver = solver;
   const FitSummary s = fit_curve(model, p.x, p.y, {}, start, opt);
   ASSERT_TRUE(s.ok()) << label << ": " << to_string(s.status) << " " << s.message;
   EXPECT_EQ(s.dof, p.dof);
@@ -357,6 +359,20 @@ TEST(NonlinearFit, ParallelFitsAreIdenticalToSequentialOnes) {
       EXPECT_EQ(sequential[i].estimates[k], parallel[i].estimates[k]);  // bit for bit
       EXPECT_EQ(sequential[i].standard_errors[k], parallel[i].standard_errors[k]);
     }
+}
+
+TEST(NistStrd, EveryLinearSolverReachesTheCertifiedValues) {
+  const auto lm = TrustRegionMethod::levenberg_marquardt;
+  for (const auto& [solver, name] : {std::pair{LinearSolver::cholesky, "cholesky"},
+                                    std::pair{LinearSolver::mcholesky, "mcholesky"}, std::pair{LinearSolver::svd, "svd"}}) {
+    const std::string tag = std::string(" ") + name;
+    for (const auto& [file, model] : {std::pair{"misra1a.txt", misra1a_model(true)}, std::pair{"mgh09.txt", mgh09_model()},
+                                      std::pair{"eckerle4.txt", eckerle4_model()}, std::pair{"thurber.txt", thurber_model()}}) {
+      const auto p = read_nist(file);
+      check_nist(file, model, p.start1, file + std::string(" start 1") + tag, lm, solver);
+      check_nist(file, model, p.start2, file + std::string(" start 2") + tag, lm, solver);
+    }
+  }
 }
 
 namespace {
