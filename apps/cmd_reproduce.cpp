@@ -3,7 +3,6 @@
 // the time-step check of §3, tables and figures, all in one results folder.
 #include <fmt/core.h>
 
-#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <cstdlib>

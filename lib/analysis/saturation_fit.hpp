@@ -66,10 +66,11 @@ struct SaturationFitOptions {
   /// after a lone spike above the window: status never_saturates.
   double min_start_excess = 0.5;
   /// The nonlinear least-squares settings (confidence level included). The step's linear
-  /// solver is Cholesky, not QR: these fits run thousands of times in each bootstrap, and on
-  /// the interim sweep's 1.2 and 1.8 m/s analysis Cholesky took 29 % less CPU, with the same
-  /// status for every fit and every number within 2e-7 (relative) of QR's; this 3-parameter
-  /// model's JᵀJ is well conditioned, and the NIST StRD problems pass with it too.
+  /// solver is Cholesky, not QR: these fits run thousands of times in each bootstrap. On the
+  /// interim sweep's 1.2 and 1.8 m/s analysis, Cholesky here and in the relaxation fits took
+  /// 299 s of CPU instead of 407 s, with the same status for every fit and every number within
+  /// 2e-7 (relative) of QR's; this 3-parameter model's JᵀJ is well conditioned, and the NIST
+  /// StRD problems pass with it too.
   FitOptions fit = {.solver = LinearSolver::cholesky};
 
   [[nodiscard]] std::vector<std::string> validate() const;

@@ -82,7 +82,7 @@ DescentResult run_descent(
     // Also the barrier after rank 0's reduction: the next step's samples start from these files.
     left = comm.broadcast(left);
     out.steps_done = j + 1;
-    if (left != std::string(1, '1')) {
+    if (left[0] != '1') {
       out.transport_died = true;
       break;
     }
