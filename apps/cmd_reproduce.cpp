@@ -16,6 +16,7 @@
 #include "ensemble/parallel_session.hpp"
 #include "ensemble/rank_threads.hpp"
 #include "ensemble/ranked_jobs.hpp"
+#include "ensemble/reduction.hpp"
 #include "ensemble/sweep.hpp"
 #include "movie.hpp"
 #include "reproduce_folder.hpp"
@@ -188,11 +189,14 @@ void reproduce(const ReproduceArgs& args) {
   ensemble::JobsResult result;
   if (args.analysis_only) {
     // Refit what is on disk: the ensemble files are the analysis' only input.
-    for (const auto& p : all.points)
-      if (const auto f = ensemble::ensemble_file(all, p); !std::filesystem::exists(f))
+    for (const auto& p : all.points) {
+      const auto f = ensemble::ensemble_file(all, p);
+      if (!std::filesystem::exists(f))
         throw std::runtime_error(fmt::format("--analysis-only: {} does not exist (run without --analysis-only, "
                                              "with the same sweep options, to simulate and reduce it)",
                                              f.string()));
+      (void)ensemble::open_samples(f);  // names a missing companion before any fit runs
+    }
   } else {
     result = simulate_and_reduce(all, bed_file, threads, wall_start, comm);
   }

@@ -356,6 +356,10 @@ void compute_mini_ensemble(const CaseContext& ctx, const fs::path& out) {
   io::H5File f = io::H5File::create(out);
   const io::H5File in = io::H5File::open_read(reduced);
   copy_tree(in, f, "/");
+  // The companion's per-sample curves and time-resolved profiles, so that the reference
+  // holds the whole reduction.
+  const io::H5File samples = io::H5File::open_read(ensemble::samples_file(reduced));
+  for (const char* group : {"/samples", "/profiles", "/profiles_std"}) copy_tree(samples, f, group);
   // The reducer wrote the full provenance (sim::write_provenance).
   f.set_attribute("/", "regression_case", "mini_ensemble");
 

@@ -44,7 +44,7 @@ double plateau_begin_time(const std::vector<double>& series_time, double tail_fr
 }
 
 void reduce_profiles(const std::vector<io::H5File>& files, const std::vector<std::filesystem::path>& names,
-                     io::H5File& out, double plateau_begin) {
+                     io::H5File& out, io::H5File& time_resolved, double plateau_begin) {
   const io::H5File& first = files[0];
   const std::vector<double> times = first.read_vector("/profiles/time");
   for (std::size_t s = 1; s < files.size(); ++s)
@@ -85,8 +85,8 @@ void reduce_profiles(const std::vector<io::H5File>& files, const std::vector<std
                                              per_sample[0].rows(), per_sample[0].cols()));
     }
     const MeanSpread at_each_time = mean_spread(per_sample);
-    out.write_matrix(path, at_each_time.mean, {.units = units});
-    out.write_matrix(std::string("/profiles_std/") + name, at_each_time.spread, {.units = units});
+    time_resolved.write_matrix(path, at_each_time.mean, {.units = units});
+    time_resolved.write_matrix(std::string("/profiles_std/") + name, at_each_time.spread, {.units = units});
     if (window.empty()) continue;
     const MeanSpread plateau = saturated(per_sample);
     out.write(std::string("/profiles_saturated/") + name, as_vector(plateau.mean), units);

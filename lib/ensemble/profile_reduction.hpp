@@ -20,13 +20,15 @@ inline constexpr double kSaturatedTailFraction = 1.0 / 3.0;
 [[nodiscard]] double plateau_begin_time(const std::vector<double>& series_time,
                                         double tail_fraction = kSaturatedTailFraction);
 
-/// Writes /profiles (means, and z, time, bin_height as the first file has them),
-/// /profiles_std (sample standard deviations, n − 1; zero for one sample) and, when at least
-/// one profile time is at or after `plateau_begin`, /profiles_saturated and
-/// /profiles_saturated_std over the profile times in [plateau_begin, end]. `files` are the
-/// open sample files in summation order. Throws std::runtime_error naming the file whose
-/// profile times or shape differ from the first one's.
+/// Writes into `out` /profiles/{z, time, bed_height} (bin_height as the first file has it),
+/// /profiles_std/bed_height and, when at least one profile time is at or after
+/// `plateau_begin`, /profiles_saturated and /profiles_saturated_std over the profile times in
+/// [plateau_begin, end]; into `time_resolved` the mean matrices at every profile time
+/// (/profiles/<quantity>) and their sample standard deviations (/profiles_std/<quantity>,
+/// n − 1; zero for one sample). `files` are the open sample files in summation order.
+/// Throws std::runtime_error naming the file whose profile times or shape differ from the
+/// first one's.
 void reduce_profiles(const std::vector<io::H5File>& files, const std::vector<std::filesystem::path>& names,
-                     io::H5File& out, double plateau_begin);
+                     io::H5File& out, io::H5File& time_resolved, double plateau_begin);
 
 }  // namespace saltation::ensemble

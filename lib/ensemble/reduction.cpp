@@ -30,7 +30,34 @@ bool is_per_sample_curve(const std::string& name) {
   return name == "grains_above_bed";
 }
 
+// Both files name the samples they came from and the run that made them.
+void describe(io::H5File& f, const char* kind, std::size_t samples, const sim::Provenance& provenance,
+              const std::string& sources) {
+  f.set_attribute("/", "kind", kind);
+  f.set_attribute("/", "format_version", kEnsembleFormatVersion);
+  f.set_attribute("/", "samples", static_cast<std::int64_t>(samples));
+  sim::write_provenance(f, provenance);
+  f.write_string("/provenance/sample_files", sources);
+}
+
 }  // namespace
+
+std::filesystem::path samples_file(const std::filesystem::path& ensemble_file) {
+  std::filesystem::path p = ensemble_file;
+  return p.replace_extension(".samples" + ensemble_file.extension().string());
+}
+
+io::H5File open_samples(const std::filesystem::path& ensemble_file) {
+  if (const auto companion = samples_file(ensemble_file); std::filesystem::exists(companion))
+    return io::H5File::open_read(companion);
+  io::H5File f = io::H5File::open_read(ensemble_file);
+  if (!f.exists("/samples"))
+    throw std::runtime_error(fmt::format("{}: the per-sample curves are in {}, which does not exist (it is not "
+                                         "committed with a results folder; run the sweep's command without "
+                                         "--analysis-only to simulate or re-reduce it)",
+                                         ensemble_file.string(), samples_file(ensemble_file).string()));
+  return f;
+}
 
 void reduce_samples(const std::vector<std::filesystem::path>& sample_files,
                     const std::filesystem::path& output, const sim::Provenance& provenance) {
@@ -40,14 +67,14 @@ void reduce_samples(const std::vector<std::filesystem::path>& sample_files,
   const auto names = split(files[0].attribute_string("/timeseries", "order"), ',');
   const std::size_t n = files.size();
 
-  io::H5File out = io::H5File::create(output);
-  out.set_attribute("/", "kind", "saltation-ensemble");
-  out.set_attribute("/", "format_version", std::int64_t{1});
-  out.set_attribute("/", "samples", static_cast<std::int64_t>(n));
-  sim::write_provenance(out, provenance);
   std::string sources;
   for (const auto& p : sample_files) sources += p.filename().string() + "\n";
-  out.write_string("/provenance/sample_files", sources);
+  io::H5File out = io::H5File::create(output);
+  describe(out, "saltation-ensemble", n, provenance, sources);
+  out.set_attribute("/", "samples_file", samples_file(output).filename().string());
+  io::H5File detail = io::H5File::create(samples_file(output));
+  describe(detail, "saltation-ensemble-samples", n, provenance, sources);
+  detail.set_attribute("/", "ensemble_file", output.filename().string());
 
   std::vector<double> reference_time = files[0].read_vector("/timeseries/time");
   std::map<std::string, std::vector<double>> means;
@@ -77,7 +104,7 @@ void reduce_samples(const std::vector<std::filesystem::path>& sample_files,
       throw std::runtime_error("the sample files' time grids differ; they cannot be averaged");
     means[name] = mean;
     out.write("/timeseries_std/" + name, spread, units);
-    if (is_per_sample_curve(name)) out.write_matrix("/samples/" + name, rows, {.units = units});
+    if (is_per_sample_curve(name)) detail.write_matrix("/samples/" + name, rows, {.units = units});
   }
   // V = <Q>/<M> from the averaged M and Q (model.md §8), not the mean of per-sample V.
   for (const auto& name : names) {
@@ -96,7 +123,9 @@ void reduce_samples(const std::vector<std::filesystem::path>& sample_files,
   if (files[0].has_attribute("/timeseries", "selections"))
     out.set_attribute("/timeseries", "selections", files[0].attribute_string("/timeseries", "selections"));
 
-  reduce_profiles(files, sample_files, out, plateau_begin_time(reference_time));
+  reduce_profiles(files, sample_files, out, detail, plateau_begin_time(reference_time));
+  // The companion first: an ensemble file on disk always has its samples beside it.
+  detail.commit();
   out.commit();
 }
 

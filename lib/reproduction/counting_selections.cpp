@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 #include <stdexcept>
 
+#include "ensemble/reduction.hpp"
 #include "io/h5_file.hpp"
 #include "sim/measurements.hpp"
 
@@ -62,7 +63,7 @@ bool offset_of(const std::string& selection, double* offset_diameters) {
 }
 
 std::vector<analysis::TransportSeries> read_samples(const std::filesystem::path& file, const std::string& sel) {
-  const auto f = io::H5File::open_read(file);
+  const auto f = ensemble::open_samples(file);
   const Eigen::MatrixXd t = f.read_matrix("/samples/time");
   const Eigen::MatrixXd m = f.read_matrix("/samples/M_" + sel);
   const Eigen::MatrixXd q = f.read_matrix("/samples/Q_" + sel);
@@ -83,7 +84,7 @@ analysis::CountingLayers read_counting_layers(const std::filesystem::path& file)
   if (offsets.size() < 2)
     throw std::runtime_error(fmt::format("{}: the transport base needs the counting family (at least two "
                                          "above_<k>d selections), found {}", file.string(), offsets.size()));
-  const auto f = io::H5File::open_read(file);
+  const auto f = ensemble::open_samples(file);
   analysis::CountingLayers layers;
   for (const auto& [k, sel] : offsets) {
     layers.offsets.push_back(k);

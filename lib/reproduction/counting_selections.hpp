@@ -27,7 +27,8 @@ inline const std::vector<double> kTransportBaseShares{0.5, 0.25, 0.75};
 /// The offset in d of an "above_<k>d" selection; false for any other name.
 [[nodiscard]] bool offset_of(const std::string& selection, double* offset_diameters);
 
-/// Per-sample M, Q, Mvx2 of a recorded selection (the /samples/* of the ensemble file).
+/// Per-sample M, Q, Mvx2 of a recorded selection (the /samples/* beside the ensemble file,
+/// ensemble::open_samples).
 [[nodiscard]] std::vector<analysis::TransportSeries> read_samples(const std::filesystem::path& file,
                                                                   const std::string& selection);
 

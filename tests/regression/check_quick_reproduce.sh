@@ -39,7 +39,10 @@ for point in fits["points"]:
         end, every = config["time"]["end_time"], config["time"]["profile_interval"]
         times = f["profiles/time"][()]
         assert len(times) >= round(end / every), f"{point['ensemble_file']}: profiles at {times}, expected every {every} s to {end} s"
-        assert np.any(f["profiles/density"][()] > 0), "empty density profiles"
+        assert "profiles/density" not in f and "samples" not in f, "per-sample data belongs in the companion"
+        with h5py.File(folder + "/" + point["ensemble_file"].replace(".h5", ".samples.h5"), "r") as c:
+            assert np.any(c["profiles/density"][()] > 0), "empty density profiles"
+            assert c["samples/M"].shape[0] == 3, c["samples/M"].shape
         for name in ("solid_fraction", "wind", "geometric", "fast"):
             for q in ("M", "Q", "V"):
                 assert f"timeseries/{q}_{name}" in f, f"missing /timeseries/{q}_{name}"
@@ -76,6 +79,18 @@ fi
 grep -q "preset 'quick' (this run: 'full')" "$out.refuse.log" || { cat "$out.refuse.log"; exit 1; }
 [[ $(sha256sum "$out/fits.json") == "$before" ]] || { echo "the refused run changed fits.json"; exit 1; }
 echo "quick results protected from another preset"
+
+# The analysis alone refits what is on disk, and needs the git-ignored companions: without
+# one it stops before fitting and names it.
+"$bin" reproduce --preset quick --out "$out" --analysis-only > "$out.refit.log" 2>&1 || { tail -20 "$out.refit.log"; exit 1; }
+companion=$(ls "$out"/ensemble/ustar_*.samples.h5 | head -1)  # a sweep point: the analysis resamples it
+mv "$companion" "$companion.away"
+if "$bin" reproduce --preset quick --out "$out" --analysis-only > "$out.nocompanion.log" 2>&1; then
+  echo "--analysis-only ran without $companion"; exit 1
+fi
+grep -q "$(basename "$companion")" "$out.nocompanion.log" || { cat "$out.nocompanion.log"; exit 1; }
+mv "$companion.away" "$companion"
+echo "analysis alone: refits from the ensemble files, and names a missing companion"
 
 # Checkpoints: a run of a sample's own configuration, longer than one checkpoint interval,
 # must leave a checkpoint beside its output while it runs (removed when it completes).

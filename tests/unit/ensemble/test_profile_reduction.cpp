@@ -74,10 +74,11 @@ TEST(ProfileReduction, MeansSpreadsAndTheSaturatedProfileMatchHandComputedValues
   }
   ensemble::reduce_samples(files, dir / "ensemble.h5", sim::Provenance{});
   const auto f = io::H5File::open_read(dir / "ensemble.h5");
+  const auto c = io::H5File::open_read(dir / "ensemble.samples.h5");  // the time-resolved profiles
 
   // At every profile time: means {1,1}, {4,2}, {4,8/3}, {4,4}; at t = 4 s the spread of
   // 2, 4, 6 is 2 and of 2, 2, 2 is 0; at t = 6 s of 4, 6, 2 it is 2 and of 0, 2, 6 sqrt(28/3).
-  const Eigen::MatrixXd mean = f.read_matrix("/profiles/density"), spread = f.read_matrix("/profiles_std/density");
+  const Eigen::MatrixXd mean = c.read_matrix("/profiles/density"), spread = c.read_matrix("/profiles_std/density");
   ASSERT_EQ(mean.rows(), 4);
   const Eigen::MatrixXd expected_mean = rows({{1, 1}, {4, 2}, {4, 8.0 / 3.0}, {4, 4}});
   EXPECT_LT((mean - expected_mean).cwiseAbs().maxCoeff(), kUlps);
@@ -106,7 +107,7 @@ TEST(ProfileReduction, MeansSpreadsAndTheSaturatedProfileMatchHandComputedValues
   // Every profile is reduced alike: the scaled copies give the scaled results.
   EXPECT_NEAR(f.read_vector("/profiles_saturated/momentum")[1], 0.5 * 10.0 / 3.0, kUlps);
   EXPECT_NEAR(f.read_vector("/profiles_saturated_std/wind")[0], 2.0 * std::sqrt(3.0), kUlps);
-  EXPECT_NEAR(f.read_matrix("/profiles/second_moment")(1, 0), 0.25 * 4.0, kUlps);
+  EXPECT_NEAR(c.read_matrix("/profiles/second_moment")(1, 0), 0.25 * 4.0, kUlps);
 
   // The dynamics' h: at each time the mean of the samples; saturated per sample 0.1, 0.3,
   // 0.2 (mean 0.2, spread 0.1).

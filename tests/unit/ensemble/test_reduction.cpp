@@ -89,13 +89,22 @@ TEST(Reduction, MeansSpreadsAndVelocityMatchHandComputedValues) {
   const auto v = f.read_vector("/timeseries/V");
   EXPECT_NEAR(v[0], 1.0, kUlps);
   EXPECT_NEAR(v[1], 1.0, kUlps);
-  // The per-sample curves the bootstrap resamples, one row per sample in the given order.
-  const Eigen::MatrixXd rows = f.read_matrix("/samples/M");
+  // The per-sample curves the bootstrap resamples, one row per sample in the given order,
+  // and the time-resolved profiles, in the companion; the ensemble file names it.
+  EXPECT_FALSE(f.exists("/samples"));
+  EXPECT_FALSE(f.exists("/profiles/density"));
+  EXPECT_EQ(f.attribute_int("/", "format_version"), ensemble::kEnsembleFormatVersion);
+  EXPECT_EQ(f.attribute_string("/", "samples_file"), "ensemble.samples.h5");
+  const auto c = io::H5File::open_read(dir / "ensemble.samples.h5");
+  EXPECT_EQ(c.attribute_string("/", "kind"), "saltation-ensemble-samples");
+  EXPECT_EQ(c.attribute_int("/", "samples"), 3);
+  EXPECT_EQ(c.read_string("/provenance/config"), "ensemble test");
+  const Eigen::MatrixXd rows = c.read_matrix("/samples/M");
   ASSERT_EQ(rows.rows(), 3);
   EXPECT_EQ(rows(2, 1), 6.0);
   EXPECT_EQ(rows(0, 0), 1.0);
   // Mean profiles: (1 + 2 + 6)/3 * {1, 2} = {3, 6}.
-  const Eigen::MatrixXd rho = f.read_matrix("/profiles/density");
+  const Eigen::MatrixXd rho = c.read_matrix("/profiles/density");
   EXPECT_NEAR(rho(0, 0), 3.0, kUlps * 3.0);
   EXPECT_NEAR(rho(0, 1), 6.0, kUlps * 6.0);
   EXPECT_EQ(f.read_string("/provenance/config"), "ensemble test");
@@ -113,5 +122,32 @@ TEST(Reduction, OneSampleHasZeroSpreadAndDifferentTimeGridsAreRefused) {
   EXPECT_EQ(f.read_vector("/timeseries/V"), (std::vector<double>{3.0, 2.0}));
   EXPECT_THROW(ensemble::reduce_samples({dir / "a.h5", dir / "b.h5"}, dir / "two.h5", p),
                std::runtime_error);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Reduction, TheSamplesAreFoundInTheCompanionOrInAnOlderSingleFile) {
+  const auto dir = scratch();
+  EXPECT_EQ(ensemble::samples_file(dir / "ensemble" / "ustar_1.20.h5"), dir / "ensemble" / "ustar_1.20.samples.h5");
+  write_sample(dir / "a.h5", {{1.0, 2.0}, {3.0, 4.0}, 1.0}, {0.0, 1.0});
+  ensemble::reduce_samples({dir / "a.h5"}, dir / "split.h5", sim::Provenance{});
+  EXPECT_EQ(ensemble::open_samples(dir / "split.h5").read_matrix("/samples/M")(0, 1), 2.0);
+
+  // A format-1 file kept /samples itself (the folders committed before the split).
+  {
+    auto old = io::H5File::create(dir / "old.h5");
+    old.set_attribute("/", "format_version", std::int64_t{1});
+    old.write_matrix("/samples/M", Eigen::MatrixXd::Constant(1, 2, 5.0));
+    old.commit();
+  }
+  EXPECT_EQ(ensemble::open_samples(dir / "old.h5").read_matrix("/samples/M")(0, 0), 5.0);
+
+  // Without its companion a split file cannot be reanalysed, and the error names what is missing.
+  std::filesystem::remove(dir / "split.samples.h5");
+  try {
+    (void)ensemble::open_samples(dir / "split.h5");
+    ADD_FAILURE() << "no error for a missing companion";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("split.samples.h5"), std::string::npos) << e.what();
+  }
   std::filesystem::remove_all(dir);
 }
