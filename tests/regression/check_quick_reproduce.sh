@@ -29,7 +29,7 @@ assert [r["shear_velocity"] for r in thr["descent"]["steps"]][:1] == [0.5], thr[
 assert all(r["samples"] == 3 for r in thr["from_rest"] + thr["descent"]["steps"])
 assert set(thr["fits"]) == {"flux_quadratic", "mass_friction", "flux_cubic"}
 
-import glob, h5py, numpy as np
+import glob, h5py, os, numpy as np
 import matplotlib.image as mpimg
 folder = sys.argv[1]
 for point in fits["points"]:
@@ -40,7 +40,10 @@ for point in fits["points"]:
         times = f["profiles/time"][()]
         assert len(times) >= round(end / every), f"{point['ensemble_file']}: profiles at {times}, expected every {every} s to {end} s"
         assert "profiles/density" not in f and "samples" not in f, "per-sample data belongs in the companion"
-        with h5py.File(folder + "/" + point["ensemble_file"].replace(".h5", ".samples.h5"), "r") as c:
+        name = f.attrs["samples_file"]  # the companion, as the ensemble file names it
+        name = name.decode() if isinstance(name, bytes) else name
+        companion = os.path.join(os.path.dirname(folder + "/" + point["ensemble_file"]), name)
+        with h5py.File(companion, "r") as c:
             assert np.any(c["profiles/density"][()] > 0), "empty density profiles"
             assert c["samples/M"].shape[0] == 3, c["samples/M"].shape
         for name in ("solid_fraction", "wind", "geometric", "fast"):
