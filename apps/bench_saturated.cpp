@@ -17,9 +17,14 @@ std::uint64_t steps_in(double interval, double dt) {
   return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval / dt)));
 }
 
+// A stored state of another configuration or of an older checkpoint layout is made afresh.
 bool cache_matches(const std::filesystem::path& file, const std::string& config_toml) {
   if (!std::filesystem::exists(file)) return false;
-  return sim::load_checkpoint(file).config_toml == config_toml;
+  try {
+    return sim::load_checkpoint(file).config_toml == config_toml;
+  } catch (const std::runtime_error&) {
+    return false;
+  }
 }
 
 double column_mean(const sim::TimeSeries& s, const std::string& name) {

@@ -227,6 +227,7 @@ void save_checkpoint(const std::filesystem::path& path, const Simulation& sim, c
   f.set_attribute("/checkpoint", "bed_height", r.bed_height);
   f.set_attribute("/checkpoint", "next_bed_height_step", static_cast<std::int64_t>(r.next_bed_height_step));
   f.write("/checkpoint/wind_state", r.wind_state);
+  f.set_attribute("/checkpoint", "wind_state_layout", std::int64_t{wind::CoupledWind::kStateLayout});
   f.write_matrix("/checkpoint/neighbor_reference", r.neighbor_reference.transpose(), {.units = "m"});
   f.set_attribute("/checkpoint", "neighbor_query_work", static_cast<std::int64_t>(r.neighbor_query_work));
   const std::vector<std::int64_t> fixed(r.fixed_grains.begin(), r.fixed_grains.end());
@@ -249,6 +250,16 @@ Checkpoint load_checkpoint(const std::filesystem::path& path) {
   c.resume.bed_height = f.attribute_double("/checkpoint", "bed_height");
   c.resume.next_bed_height_step =
       static_cast<std::uint64_t>(f.attribute_int("/checkpoint", "next_bed_height_step"));
+  // An older layout would be misread (its last value taken for the solver's slope), so it is
+  // refused; resuming it with a fresh slope would not continue bit-identically either.
+  const std::int64_t layout = f.has_attribute("/checkpoint", "wind_state_layout")
+                                  ? f.attribute_int("/checkpoint", "wind_state_layout")
+                                  : 1;
+  if (layout != wind::CoupledWind::kStateLayout)
+    throw std::runtime_error(fmt::format(
+        "{}: /checkpoint/wind_state has layout {}, this build reads layout {} (layout 2 added the "
+        "wind root finder's remembered slope); delete the checkpoint to start the run afresh",
+        path.string(), layout, wind::CoupledWind::kStateLayout));
   c.resume.wind_state = f.read_vector("/checkpoint/wind_state");
   c.resume.neighbor_reference = f.read_matrix("/checkpoint/neighbor_reference").transpose();
   c.resume.neighbor_query_work = static_cast<std::uint64_t>(f.attribute_int("/checkpoint", "neighbor_query_work"));

@@ -36,11 +36,13 @@ void CoupledWind::reset() {
   last_mismatch_ = 0.0;
   growing_alternations_ = 0;
   step_ = 0;
+  slope_ = 1.0;
 }
 
 std::vector<double> CoupledWind::save_state() const {
-  // Layout: six scalars, then what a held profile (update_interval > 0) needs to be rebuilt
-  // exactly (its bed height, the bed stress it reported and its segments), then the field.
+  // Layout (kStateLayout = 2): six scalars, then what a held profile (update_interval
+  // > 0) needs to be rebuilt exactly (its bed height, the bed stress it reported and its
+  // segments), then the field, and last the root finder's remembered slope (new in 2).
   std::vector<double> saved{warm_start_, have_update_ ? 1.0 : 0.0, last_update_time_,
                             last_mismatch_, static_cast<double>(growing_alternations_),
                             static_cast<double>(step_), profile_.bed_height(),
@@ -49,11 +51,12 @@ std::vector<double> CoupledWind::save_state() const {
   for (const std::size_t face : profile_faces_) saved.push_back(static_cast<double>(face));
   saved.insert(saved.end(), profile_stresses_.begin(), profile_stresses_.end());
   saved.insert(saved.end(), field_.begin(), field_.end());
+  saved.push_back(slope_);
   return saved;
 }
 
 void CoupledWind::restore_state(std::span<const double> saved) {
-  constexpr std::size_t kScalars = 9;
+  constexpr std::size_t kScalars = 9, kTrailing = 1;  // the slope
   if (saved.empty()) {
     reset();
     return;
@@ -62,10 +65,11 @@ void CoupledWind::restore_state(std::span<const double> saved) {
     return std::invalid_argument("CoupledWind::restore_state: saved state has " +
                                  std::to_string(saved.size()) + " values: " + why);
   };
-  if (saved.size() < kScalars) throw malformed("fewer than " + std::to_string(kScalars));
+  if (saved.size() < kScalars + kTrailing)
+    throw malformed("fewer than " + std::to_string(kScalars + kTrailing));
   const double segments = saved[8];
   if (!(segments >= 0.0) || segments != std::floor(segments) ||
-      saved.size() < kScalars + 2 * static_cast<std::size_t>(segments))
+      saved.size() < kScalars + 2 * static_cast<std::size_t>(segments) + kTrailing)
     throw malformed("its segment count " + std::to_string(segments) + " does not fit");
   warm_start_ = saved[0];
   have_update_ = saved[1] != 0.0;
@@ -81,7 +85,9 @@ void CoupledWind::restore_state(std::span<const double> saved) {
   for (const double face : saved.subspan(kScalars, n)) profile_faces_.push_back(static_cast<std::size_t>(face));
   const auto stresses = saved.subspan(kScalars + n, n);
   profile_stresses_.assign(stresses.begin(), stresses.end());
-  field_.assign(saved.begin() + static_cast<std::ptrdiff_t>(kScalars + 2 * n), saved.end());
+  field_.assign(saved.begin() + static_cast<std::ptrdiff_t>(kScalars + 2 * n), saved.end() - kTrailing);
+  slope_ = saved.back();
+  if (!(slope_ >= 1.0) || !std::isfinite(slope_)) throw malformed("its slope " + std::to_string(slope_) + " is not finite and >= 1");
   // The profile as the saved run last built it, so that a held profile is not recomputed.
   profile_.reset(params_, profile_bed_height);
   if (params_.coupling == Coupling::RootFind) {
@@ -191,8 +197,12 @@ double CoupledWind::residual(const core::ParticleState& state, const Eigen::Matr
 void CoupledWind::solve_root(WindStepReport& report) {
   const double ftol = params_.tolerance * stress_scale_;
   double best_abs = std::numeric_limits<double>::infinity();
+  double prev_tau = 0.0, prev_r = 0.0, secant = 0.0;
   auto evaluate = [&](double tau) {
     const double r = sweep(tau, speed_);
+    if (report.sweeps > 0 && tau != prev_tau) secant = (r - prev_r) / (tau - prev_tau);
+    prev_tau = tau;
+    prev_r = r;
     ++report.sweeps;
     if (!std::isfinite(r))
       throw std::runtime_error(fmt::format(
@@ -207,10 +217,14 @@ void CoupledWind::solve_root(WindStepReport& report) {
   };
   // Bracket: R(t0) > 0 puts the root in [t0 - R(t0), t0] because D(root) >= D(t0); the
   // mirror argument covers R(t0) < 0. Round-off can leave the far end on the same side, in
-  // which case the fixed-point step is repeated.
+  // which case the fixed-point step is repeated. The second guess divides by the slope of R
+  // remembered from the previous step (a secant, kept only when >= 1, so the guess stays in
+  // that exact bracket): the slope changes little between steps, and this guess lands near
+  // the root where t0 - R(t0) overshoots by the factor slope (4.37 -> 2.87 sweeps per step
+  // at u* = 1.2 m/s, issue 14).
   double a = warm_start_, fa = evaluate(a);
   if (std::abs(fa) < ftol) return;
-  double b = a - fa, fb = evaluate(b);
+  double b = a - fa / slope_, fb = evaluate(b);
   while (std::abs(fb) >= ftol && (fa > 0.0) == (fb > 0.0) && report.sweeps < params_.max_sweeps) {
     a = b;
     fa = fb;
@@ -271,6 +285,7 @@ void CoupledWind::solve_root(WindStepReport& report) {
     fb = evaluate(b);
   }
   report.converged = best_abs < ftol || report.root_at_round_off;
+  if (std::isfinite(secant) && secant >= 1.0) slope_ = secant;
 }
 
 void CoupledWind::drag_from_profile() {

@@ -79,6 +79,9 @@ class CoupledWind {
   /// instability history), for checkpoints: a run restored with restore_state() continues
   /// bit-identically, a held profile (update_interval > 0) included.
   [[nodiscard]] std::vector<double> save_state() const;
+  /// The layout save_state() writes; a checkpoint records it so that an older layout is
+  /// refused by name rather than misread (2: the root finder's remembered slope added).
+  static constexpr int kStateLayout = 2;
   /// Restores what save_state() returned; throws std::invalid_argument if it is malformed.
   void restore_state(std::span<const double> saved);
 
@@ -101,6 +104,7 @@ class CoupledWind {
   WindStepReport report_;
   std::size_t step_ = 0;
   double warm_start_ = 0.0;  // tau_b of the previous step [Pa]
+  double slope_ = 1.0;       // dR/dtau_b near the previous step's root (secant; >= 1) [-]
   bool have_update_ = false;
   double last_update_time_ = 0.0;
   // RootFind: the segments the profile was last built from (end face, tau_p), for save_state.

@@ -7,11 +7,14 @@
 #include <filesystem>
 #include <regex>
 
+#include <hdf5.h>
+
 #include "io/h5_file.hpp"
 #include "core/random.hpp"
 #include "sim/bed_preparation.hpp"
 #include "sim/launch.hpp"
 #include "sim/run.hpp"
+#include "wind/coupled_wind.hpp"
 #include "small_run.hpp"
 
 using namespace saltation;
@@ -92,6 +95,28 @@ TEST(Run, ResumeRefusesADifferentConfiguration) {
   part.resume = true;
   part.provenance = provenance_for("b");
   EXPECT_THROW((void)sim::run_sample(c, bed, part), std::runtime_error);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Run, ResumeRefusesACheckpointOfAnOlderWindStateLayoutByName) {
+  const auto c = small_config();
+  const auto bed = sim::prepare_bed(c);
+  const auto dir = temp_dir();
+  sim::RunOptions part = interrupted_run(c, bed, dir / "run.h5", "a");
+  const auto checkpoint = sim::checkpoint_path(part);
+  EXPECT_EQ(io::H5File::open_read(checkpoint).attribute_int("/checkpoint", "wind_state_layout"),
+            wind::CoupledWind::kStateLayout);
+  // A checkpoint written before the layout was recorded (layout 1: no remembered slope).
+  {
+    const hid_t file = H5Fopen(checkpoint.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    EXPECT_GE(H5Adelete_by_name(file, "/checkpoint", "wind_state_layout", H5P_DEFAULT), 0);
+    H5Fclose(file);
+  }
+  part.resume = true;
+  const std::string what = stop_message(c, bed, part);
+  EXPECT_NE(what.find("layout 1"), std::string::npos) << what;
+  EXPECT_NE(what.find("delete the checkpoint"), std::string::npos) << what;
   std::filesystem::remove_all(dir);
 }
 

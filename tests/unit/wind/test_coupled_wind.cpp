@@ -270,3 +270,43 @@ TEST(CoupledWind, ValidationListsEveryProblem) {
     EXPECT_NE(std::string(e.what()).find("wind.drag.fluid_density = 0"), std::string::npos);
   }
 }
+
+// The root finder's second guess divides R(t0) by the slope of R remembered from the previous
+// step. On a perturbed copy of the same cloud (the grains a step later, as it were) the
+// remembered slope must save sweeps over the slope-1 guess t0 - R(t0), reach the same
+// tolerance, and be carried by save_state()/restore_state().
+TEST(CoupledWind, TheRememberedSlopeSavesSweepsAndIsCheckpointed) {
+  core::Rng rng(kSeed + 7);
+  const double h = 3.5 * kDiameter;
+  auto s = bed_and_cloud(rng, 250, h, h + 60 * kDiameter, 1.0, 6.0);
+  const WindParams p;
+  const auto box = paper_box();
+  CoupledWind wind(p, box);
+  auto f = zero_forces(s);
+  ASSERT_TRUE(wind.apply(s, s.velocity, h, 0.0, f).converged);
+  std::vector<double> saved = wind.save_state();
+  const double slope = saved.back();
+  EXPECT_GT(slope, 1.0);  // the drag falls as tau_b rises: dR/dtau_b = 1 - dD/dtau_b > 1
+
+  auto later = s;
+  later.velocity.row(0) *= 0.97;  // the grains have picked up less speed: a new root
+  auto sweeps_from = [&](std::vector<double> state) {
+    CoupledWind w(p, box);
+    w.restore_state(state);
+    auto g = zero_forces(later);
+    const auto r = w.apply(later, later.velocity, h, 1e-5, g);
+    EXPECT_TRUE(r.converged);
+    EXPECT_LT(std::abs(r.residual), p.tolerance * stress_scale(p));
+    return r.sweeps;
+  };
+  const int remembered = sweeps_from(saved);
+  std::vector<double> unit_slope = saved;
+  unit_slope.back() = 1.0;
+  const int without = sweeps_from(unit_slope);
+  EXPECT_LT(remembered, without) << "slope " << slope;
+
+  std::vector<double> bad = saved;
+  bad.back() = 0.5;  // below 1 the guess could leave the exact bracket
+  CoupledWind w(p, box);
+  EXPECT_THROW(w.restore_state(bad), std::invalid_argument);
+}
