@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fmt/core.h>
 #include <stdexcept>
 
@@ -188,6 +189,27 @@ void Simulation::hold_fixed_grains() {
 void Simulation::check_sanity() const {
   // A blow-up must stop the run with the grain, the time and the likely cause
   // (issue 4); checked every step because it costs one pass over the positions.
+  // Grains in air are bounded by the wind speed (< 40 m/s here); far beyond that the
+  // integration has run away, usually a time step too large for the contacts.
+  constexpr double kRunawaySpeed = 100.0;  // [m/s]
+  // First a branch-free pass that only asks whether any grain fails (2 % of a step as the
+  // branchy loop below): each test is written so that NaN fails it, and it is a superset of
+  // the loop's tests (an infinite velocity fails the speed test), so the loop, which names
+  // the grain and the cause, runs only when it will throw.
+  const double* x = state_.position.data();
+  const double* v = state_.velocity.data();
+  const auto n = static_cast<std::size_t>(state_.position.cols());
+  const double top = box_.height, lowest = -std::numeric_limits<double>::max();
+  // A hair below the limit, so that a sum rounded differently from squaredNorm() cannot pass
+  // here and fail there.
+  constexpr double speed2_margin = kRunawaySpeed * kRunawaySpeed * (1.0 - 1e-12);
+  bool fine = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double z = x[3 * i + 2];
+    const double v2 = v[3 * i] * v[3 * i] + v[3 * i + 1] * v[3 * i + 1] + v[3 * i + 2] * v[3 * i + 2];
+    fine &= (z <= top) & (z >= lowest) & (v2 <= speed2_margin);
+  }
+  if (fine) return;
   for (Eigen::Index i = 0; i < state_.position.cols(); ++i) {
     const double z = state_.position(2, i);
     if (!std::isfinite(z) || !state_.velocity.col(i).allFinite()) {
@@ -197,9 +219,6 @@ void Simulation::check_sanity() const {
           "(time.steps_per_collision) or an unstable wind coupling (wind.coupling)",
           i, time_, step_));
     }
-    // Grains in air are bounded by the wind speed (< 40 m/s here); far beyond that the
-    // integration has run away, usually a time step too large for the contacts.
-    constexpr double kRunawaySpeed = 100.0;  // [m/s]
     if (state_.velocity.col(i).squaredNorm() > kRunawaySpeed * kRunawaySpeed) {
       throw std::runtime_error(fmt::format(
           "numerical blow-up: grain {} moves at {:.3g} m/s at t = {:.6f} s (step {}), far above any "

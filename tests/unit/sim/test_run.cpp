@@ -215,6 +215,38 @@ TEST(Run, BlowUpStopsWithTheGrainTheTimeAndACause) {
   std::filesystem::remove_all(dir);
 }
 
+// Each cause the sanity check names, for a grain in the middle of the list (the check's quick
+// pass must not let one through to the next step).
+TEST(Run, TheSanityCheckNamesANonFiniteVelocityARunawayAndAGrainAboveTheBox) {
+  const auto c = small_config();
+  const auto bed = sim::prepare_bed(c);
+  const double height = c.geometry.height_diameters * c.grains.sizes.mean_diameter;
+  const auto message_after_one_step = [&](auto&& spoil) {
+    core::ParticleState state = bed.state;
+    spoil(state, static_cast<Eigen::Index>(state.size() / 2));
+    sim::Simulation s(c, std::move(state), sim::Forcing::GravityOnly);
+    try {
+      s.step();
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string grain = "grain " + std::to_string(bed.state.size() / 2) + " ";
+  const std::string nan = message_after_one_step(
+      [](core::ParticleState& s, Eigen::Index i) { s.velocity(1, i) = std::nan(""); });
+  EXPECT_NE(nan.find(grain + "has a non-finite position or velocity"), std::string::npos) << nan;
+  const std::string fast = message_after_one_step(
+      [](core::ParticleState& s, Eigen::Index i) { s.velocity(2, i) = 150.0; });
+  EXPECT_NE(fast.find(grain + "moves at 1"), std::string::npos) << fast;  // ~150 m/s after a step
+  const std::string above = message_after_one_step(
+      [&](core::ParticleState& s, Eigen::Index i) { s.position(2, i) = 1.01 * height; });
+  EXPECT_NE(above.find(grain + "left the box through the top"), std::string::npos) << above;
+  const std::string none = message_after_one_step(
+      [](core::ParticleState& s, Eigen::Index i) { s.velocity(0, i) = 99.0; });  // fast, not runaway
+  EXPECT_EQ(none, "no error");
+}
+
 TEST(Run, ARunStoppedByTheSanityCheckKeepsItsLastCheckpoint) {
   auto c = small_config();
   // Launched straight up at 4 m/s, a grain passes the 200 d (40 mm) box top after about
