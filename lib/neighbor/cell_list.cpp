@@ -60,6 +60,17 @@ void CellList::build(const Eigen::Matrix3Xd& position, const core::PeriodicBox& 
   for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) sorted_[cursor_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  stencil_memo_.assign(cells, kUnknown);
+}
+
+std::uint32_t CellList::stencil_count(int ix, int iy, int iz) const {
+  std::uint32_t& memo = stencil_memo_[static_cast<std::size_t>(cell_index(ix, iy, iz))];
+  if (memo == kUnknown) {
+    memo = 0;
+    for (const int dy : dy_offsets_)
+      for (const int dx : dx_offsets_) memo += occupancy(wrap_cell(ix + dx, nx_), wrap_cell(iy + dy, ny_), iz);
+  }
+  return memo;
 }
 
 std::uint32_t CellList::occupancy(int ix, int iy, int iz) const {

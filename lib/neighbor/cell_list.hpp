@@ -41,11 +41,26 @@ class CellList {
   /// in the air are, and the top layer they would be clamped into is the bed's surface.
   template <class Visit>
   void for_each_near(const Eigen::Vector3d& p, const core::PeriodicBox& box, Visit&& visit) const;
+  /// As for_each_near, but the grains of a z layer for which skip_layer(iz) is true are not
+  /// visited: their number is added to `skipped` instead (from the cells' offsets, without
+  /// touching the grains), so a caller that counts visits as work counts the same either way.
+  template <class Skip, class Visit>
+  void for_each_near_skipping(const Eigen::Vector3d& p, const core::PeriodicBox& box,
+                              Skip&& skip_layer, std::uint64_t& skipped, Visit&& visit) const;
+  /// The z layer grain i was binned in, and the number of grains binned per layer.
+  [[nodiscard]] int layer_of(std::uint32_t grain) const {
+    return static_cast<int>(cell_of_[grain] / (static_cast<std::uint32_t>(nx_) * static_cast<std::uint32_t>(ny_)));
+  }
+  [[nodiscard]] const std::vector<std::uint32_t>& layer_counts() const { return layer_count_; }
   /// Number of grains in cell (ix, iy, iz).
   [[nodiscard]] std::uint32_t occupancy(int ix, int iy, int iz) const;
 
  private:
   [[nodiscard]] int cell_index(int ix, int iy, int iz) const { return (iz * ny_ + iy) * nx_ + ix; }
+  /// Grains in the (unique) 3 x 3 cells around (ix, iy) in layer iz, computed on first use
+  /// after a build and kept: summed afresh for every skipped layer it cost more than the
+  /// visits it saved, and computed for every cell at each build more again (measured).
+  [[nodiscard]] std::uint32_t stencil_count(int ix, int iy, int iz) const;
 
   int nx_ = 0, ny_ = 0, nz_ = 0;
   double inv_wx_ = 0.0, inv_wy_ = 0.0, inv_wz_ = 0.0;  ///< cells per metre [1/m]
@@ -56,6 +71,8 @@ class CellList {
   std::vector<std::uint32_t> sorted_;                  ///< grain indices ordered by cell
   std::vector<std::uint32_t> cursor_;                  ///< scratch for the counting sort
   std::vector<std::uint32_t> layer_count_;             ///< grains binned per z layer
+  static constexpr std::uint32_t kUnknown = 0xffffffffu;
+  mutable std::vector<std::uint32_t> stencil_memo_;    ///< stencil_count() per cell, or kUnknown
   // Unique neighbour cell offsets in x and y (in a box only one or two cells wide, -1 and
   // +1 are the same cell, and visiting it twice would report a pair twice).
   std::vector<int> dx_offsets_, dy_offsets_;
@@ -64,6 +81,13 @@ class CellList {
 template <class Visit>
 void CellList::for_each_near(const Eigen::Vector3d& p, const core::PeriodicBox& box,
                              Visit&& visit) const {
+  std::uint64_t none = 0;
+  for_each_near_skipping(p, box, [](int) { return false; }, none, visit);
+}
+
+template <class Skip, class Visit>
+void CellList::for_each_near_skipping(const Eigen::Vector3d& p, const core::PeriodicBox& box,
+                                      Skip&& skip_layer, std::uint64_t& skipped, Visit&& visit) const {
   if (p.z() - top_z_ >= cell_height_) return;
   const int ix = grid::clamp_cell(core::PeriodicBox::wrap_1d(p.x(), box.length_x) * inv_wx_, nx_);
   const int iy = grid::clamp_cell(core::PeriodicBox::wrap_1d(p.y(), box.length_y) * inv_wy_, ny_);
@@ -75,6 +99,10 @@ void CellList::for_each_near(const Eigen::Vector3d& p, const core::PeriodicBox& 
     // saves under 1 % of the queries' instructions: the grains aloft were binned too, so
     // few layers are empty; it pays only once those are left out of the cells (open work).
     if (cz < 0 || cz >= nz_ || layer_count_[static_cast<std::size_t>(cz)] == 0) continue;
+    if (skip_layer(cz)) {
+      skipped += stencil_count(ix, iy, cz);
+      continue;
+    }
     for (const int dy : dy_offsets_) {
       const int cy = grid::wrap_cell(iy + dy, ny_);
       for (const int dx : dx_offsets_) {

@@ -38,6 +38,7 @@ void MoverAwareVerletList::build(const Eigen::Matrix3Xd& reference, const core::
     partners_[cursor_[pairs_.second[p]]++] = pairs_.first[p];
   }
   mover_grid_.configure(box, 2.0 * max_radius_ + skin_);
+  nonmovers_per_layer_ = cells_.layer_counts();
   built_ = true;
   ++rebuild_count_;
 }
@@ -52,6 +53,7 @@ bool MoverAwareVerletList::find_movers(const core::ParticleState& state, const c
   const double limit2 = 0.25 * skin_ * skin_;
   const auto n = static_cast<std::size_t>(state.position.cols());
   const std::size_t max_movers = std::max(kMinMovers, static_cast<std::size_t>(mover_fraction_ * static_cast<double>(n)));
+  for (const std::uint32_t i : movers_) ++nonmovers_per_layer_[static_cast<std::size_t>(cells_.layer_of(i))];
   movers_.clear();
   is_mover_.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -63,6 +65,7 @@ bool MoverAwareVerletList::find_movers(const core::ParticleState& state, const c
     if (!(dx * dx + dy * dy + dz * dz <= limit2)) {
       movers_.push_back(static_cast<std::uint32_t>(i));
       is_mover_[i] = 1;
+      --nonmovers_per_layer_[static_cast<std::size_t>(cells_.layer_of(static_cast<std::uint32_t>(i)))];
       if (movers_.size() > max_movers) return false;
     }
   }
@@ -86,8 +89,11 @@ void MoverAwareVerletList::assemble(const core::ParticleState& state, const core
     const double cut = state.radius[a] + state.radius[b];
     return sx * sx + sy * sy + sz * sz < cut * cut;
   };
+  // A layer holding movers only is skipped, its candidates still counted as query work
+  // (visiting them would count each), so rebuilds come when they came before.
+  const auto only_movers = [&](int layer) { return nonmovers_per_layer_[static_cast<std::size_t>(layer)] == 0; };
   for (const std::uint32_t i : movers_) {
-    cells_.for_each_near(state.position.col(i), box, [&](std::uint32_t j) {
+    cells_.for_each_near_skipping(state.position.col(i), box, only_movers, query_work_, [&](std::uint32_t j) {
       ++query_work_;
       if (!is_mover_[j] && touching(i, j) && !is_static_pair(i, j)) {
         pairs_.first.push_back(std::min(i, j));

@@ -70,6 +70,10 @@ class MoverAwareVerletList {
   std::vector<std::uint32_t> movers_;
   MoverGrid mover_grid_;
   std::vector<char> is_mover_;
+  // Per z layer of cells_: the grains binned there that are not movers now. A layer without
+  // any holds nothing a mover's query keeps, and most grains aloft query only such layers
+  // (at u* = 1.2 m/s a third of the queries' candidates were movers, rejected one by one).
+  std::vector<std::uint32_t> nonmovers_per_layer_;
 };
 
 }  // namespace saltation::neighbor

@@ -162,3 +162,32 @@ TEST(CellList, ForEachNearVisitsEveryGrainWithinACellAndNoneHighAbove) {
     }
   }
 }
+
+TEST(CellList, ForEachNearSkippingVisitsTheOtherLayersAndCountsTheSkippedGrains) {
+  // MoverAwareVerletList skips layers that hold only movers and counts their grains as query
+  // work; its rebuilds (and so the pair order) stay as they were only if `skipped` is exactly
+  // what visiting them would have counted.
+  Rng rng(37);
+  const PeriodicBox box{.length_x = 9 * d, .length_y = 4.5 * d, .height = 60 * d};
+  const ParticleState s = random_grains(300, box, rng, 0.5 * d, 12 * d);
+  CellList cells;
+  cells.build(s.position, box, 1.5 * d);
+  for (int k = 0; k < 400; ++k) {
+    const Eigen::Vector3d p(uniform(rng, 0.0, box.length_x), uniform(rng, 0.0, box.length_y),
+                            uniform(rng, 0.0, 14 * d));
+    const int skip_parity = k % 2;
+    const auto skip = [&](int layer) { return layer % 2 == skip_parity; };
+    std::vector<std::uint32_t> all, kept;
+    cells.for_each_near(p, box, [&](std::uint32_t j) { all.push_back(j); });
+    std::uint64_t skipped = 0;
+    cells.for_each_near_skipping(p, box, skip, skipped, [&](std::uint32_t j) { kept.push_back(j); });
+    std::vector<std::uint32_t> expected;
+    for (const std::uint32_t j : all)
+      if (!skip(cells.layer_of(j))) expected.push_back(j);
+    EXPECT_EQ(kept, expected);  // the same grains in the same order
+    EXPECT_EQ(skipped + kept.size(), all.size());
+  }
+  std::vector<std::uint32_t> per_layer(cells.layer_counts().size(), 0);
+  for (std::uint32_t j = 0; j < s.size(); ++j) ++per_layer[static_cast<std::size_t>(cells.layer_of(j))];
+  EXPECT_EQ(per_layer, cells.layer_counts());
+}
