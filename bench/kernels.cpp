@@ -5,8 +5,10 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <optional>
 
 #include "bench_state.hpp"
+#include "contact/pair_kernel.hpp"
 #include "integrate/dem_step.hpp"
 #include "integrate/granular_bed.hpp"
 #include "integrate/verlet.hpp"
@@ -48,14 +50,25 @@ const app::BenchSetup& production_setup() {
   return setup;
 }
 
-void contact_forces(benchmark::State& bm, const app::BenchSetup& setup) {
+// With `kernel`, one variant of the pair loop (contact/pair_kernel.hpp) instead of the one
+// accumulate_contact_forces picks.
+void contact_forces(benchmark::State& bm, const app::BenchSetup& setup,
+                    std::optional<contact::detail::PairKernel> kernel = std::nullopt) {
+  if (kernel && !contact::detail::pair_kernel_supported(*kernel)) {
+    bm.SkipWithError("this CPU lacks the instruction set");
+    return;
+  }
   core::ParticleState s = setup.state;
   neighbor::VerletList list(setup.skin);
   list.update(s, setup.box);
   contact::ContactStats stats;
   for (auto _ : bm) {
     s.force.setZero();
-    contact::accumulate_contact_forces(s, s.velocity, list.pairs(), setup.box, setup.law, s.force, stats);
+    if (kernel)
+      contact::detail::accumulate_pair_forces(*kernel, s, s.velocity, list.pairs(), setup.box,
+                                              setup.law, s.force, stats);
+    else
+      contact::accumulate_contact_forces(s, s.velocity, list.pairs(), setup.box, setup.law, s.force, stats);
     benchmark::DoNotOptimize(s.force.data());
   }
   bm.SetItemsProcessed(bm.iterations() * static_cast<std::int64_t>(list.pairs().size()));
@@ -66,6 +79,12 @@ void BM_ContactForces_Lammps(benchmark::State& bm) { contact_forces(bm, lammps_s
 void BM_ContactForces_Production(benchmark::State& bm) { contact_forces(bm, production_setup()); }
 BENCHMARK(BM_ContactForces_Lammps);
 BENCHMARK(BM_ContactForces_Production);
+void BM_ContactForcesKernel_Lammps(benchmark::State& bm, contact::detail::PairKernel kernel) {
+  contact_forces(bm, lammps_setup(), kernel);
+}
+BENCHMARK_CAPTURE(BM_ContactForcesKernel_Lammps, portable, contact::detail::PairKernel::Portable);
+BENCHMARK_CAPTURE(BM_ContactForcesKernel_Lammps, avx2, contact::detail::PairKernel::Avx2);
+BENCHMARK_CAPTURE(BM_ContactForcesKernel_Lammps, avx512, contact::detail::PairKernel::Avx512);
 
 void BM_WallForces(benchmark::State& bm) {
   const auto& setup = lammps_setup();

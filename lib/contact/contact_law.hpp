@@ -1,7 +1,8 @@
 #pragma once
 // The resolved contact law (the coefficients the force loop uses, after calibration) and
 // the force loops themselves, in the spirit of hoomd-blue's EvaluatorPair: to add a law,
-// add its option to ContactParams, its coefficients here and its branch in contact_forces.cpp.
+// add its option to ContactParams, its coefficients here and its branch in pair_kernel.cpp
+// (grain-grain) and contact_forces.cpp (wall).
 //
 // How gamma_ij follows for an arbitrary pair (m_ij = m_i m_j/(m_i + m_j)):
 //   PerPairRestitution: gamma_ij = c sqrt(m_ij), c = ratio sqrt(k), where ratio =
