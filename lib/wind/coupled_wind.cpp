@@ -130,15 +130,39 @@ void CoupledWind::gather(const core::ParticleState& state, const Eigen::Matrix3X
   order_.clear();
   below_.clear();
   const auto n = static_cast<Eigen::Index>(state.size());
+  // Height, then index: a strict total order, so the result does not depend on the sort.
+  // The grains still aloft go first in the previous step's order (heights change little in
+  // a step, so that order is nearly sorted), then those that rose above h + z_0; insertion
+  // sort then costs about one pass, where std::sort from scratch was 1.6 % of the step.
+  listed_.assign(static_cast<std::size_t>(n), 0);
+  for (const Eigen::Index i : grain_) {
+    if (i >= n) continue;  // another, smaller state than last time
+    const double z = state.position(2, i);
+    if (z > bottom) {
+      order_.emplace_back(z, i);
+      listed_[static_cast<std::size_t>(i)] = 1;
+    }
+  }
+  const std::size_t kept = order_.size();
   for (Eigen::Index i = 0; i < n; ++i) {
     const double z = state.position(2, i);
-    if (z > bottom)
-      order_.emplace_back(z, i);
-    else if (params_.drag_application == DragApplication::AllGrains)
+    if (z > bottom) {
+      if (!listed_[static_cast<std::size_t>(i)]) order_.emplace_back(z, i);
+    } else if (params_.drag_application == DragApplication::AllGrains) {
       below_.push_back(i);
+    }
   }
-  // Height, then index: a strict total order, so the result does not depend on the sort.
-  std::sort(order_.begin(), order_.end());
+  // Many newcomers (the first step, a restored state) would make insertion sort quadratic.
+  if (order_.size() - kept > 64) {
+    std::sort(order_.begin(), order_.end());
+  } else {
+    for (std::size_t g = 1; g < order_.size(); ++g) {
+      const auto item = order_[g];
+      std::size_t h = g;
+      for (; h > 0 && item < order_[h - 1]; --h) order_[h] = order_[h - 1];
+      order_[h] = item;
+    }
+  }
   const std::size_t m = order_.size();
   grain_.resize(m);
   log_height_.resize(m);

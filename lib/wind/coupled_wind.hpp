@@ -117,6 +117,7 @@ class CoupledWind {
 
   // Workspace for the grains aloft, sorted by height (index = sorted position).
   std::vector<std::pair<double, Eigen::Index>> order_;
+  std::vector<char> listed_;  // gather(): grain i already placed in order_
   std::vector<Eigen::Index> grain_;
   std::vector<double> log_height_, vx_, vperp2_, x_drag_;
   std::vector<DragFactors> factors_;

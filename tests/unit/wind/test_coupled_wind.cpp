@@ -310,3 +310,33 @@ TEST(CoupledWind, TheRememberedSlopeSavesSweepsAndIsCheckpointed) {
   CoupledWind w(p, box);
   EXPECT_THROW(w.restore_state(bad), std::invalid_argument);
 }
+
+// gather() starts from the previous step's order of the grains aloft; whatever that order,
+// the sweep must see the grains exactly as a fresh object sorts them: the same bits.
+TEST(CoupledWind, TheGrainsAreSortedAsAfreshWhateverTheLastStepsOrder) {
+  core::Rng rng(kSeed + 9);
+  const double h = 3.5 * kDiameter;
+  auto a = bed_and_cloud(rng, 200, h, h + 60 * kDiameter);
+  const WindParams p;
+  const auto box = paper_box();
+  for (const int newcomers : {3, 100}) {  // below and above the insertion-sort limit
+    auto b = a;
+    for (Eigen::Index i = 300; i < b.position.cols(); ++i)  // the cloud moves, its order shuffles
+      b.position(2, i) += core::uniform(rng, -2.0, 2.0) * kDiameter;
+    for (int k = 0; k < newcomers; ++k)  // bed grains rise above h + z_0, some aloft ones sink
+      b.position(2, k) = h + core::uniform(rng, 0.1, 30.0) * kDiameter;
+    b.position(2, 350) = 0.5 * h;
+    for (Eigen::Index i = 0; i < b.position.cols(); ++i)
+      b.position(2, i) = std::max(b.position(2, i), 0.5 * kDiameter);
+    CoupledWind reused(p, box), fresh(p, box);
+    (void)reused.residual(a, a.velocity, h, 0.1);
+    const double tau = 0.3 * stress_scale(p);
+    EXPECT_EQ(reused.residual(b, b.velocity, h, tau), fresh.residual(b, b.velocity, h, tau)) << newcomers;
+    // A smaller state than the one gathered before (a grain index beyond its end).
+    core::ParticleState smaller = b;
+    smaller.resize(b.size() - 5);  // keeps the first grains as they are
+    CoupledWind fresh_small(p, box);
+    EXPECT_EQ(reused.residual(smaller, smaller.velocity, h, tau),
+              fresh_small.residual(smaller, smaller.velocity, h, tau)) << newcomers;
+  }
+}
