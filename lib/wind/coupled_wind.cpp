@@ -194,22 +194,67 @@ void CoupledWind::gather(const core::ParticleState& state, const Eigen::Matrix3X
   if (m > 0) group_end_.push_back(m);
 }
 
-double CoupledWind::sweep(double bed_particle_stress, std::vector<double>& speed) const {
+template <bool kWithSlope>
+double CoupledWind::sweep_impl(double bed_particle_stress, std::vector<double>& speed,
+                               double& slope) const {
   const double inv_scale = 1.0 / stress_scale_;
   double tau = bed_particle_stress, u_start = 0.0, log_start = 0.0;
+  // kWithSlope: dR/dtau_b carried along (forward mode) beside the chain. The chain's own
+  // operations are those of the plain sweep, so R is the same bits either way; the extra
+  // work is off the chain's critical path, which is its latency (each cell's wind needs the
+  // stress the cells below left).
+  double dtau = 1.0, du_start = 0.0;
   std::size_t g = 0;
   for (std::size_t j = 0; j < group_end_.size(); ++j) {
-    const double cs = prefactor_ * stress_factor(tau * inv_scale, params_.imaginary_root);
+    const double ratio = tau * inv_scale;
+    const double factor = stress_factor(ratio, params_.imaginary_root);
+    const double cs = prefactor_ * factor;
+    double dcs = 0.0;
+    if constexpr (kWithSlope) {
+      // d factor / d ratio: -1/(2 S) on both branches of S = +-sqrt(|1 - ratio|) (infinite at
+      // the branch point, where the caller falls back), 0 for ImaginaryRoot::Zero above it.
+      const double dfactor =
+          (ratio <= 1.0 || params_.imaginary_root == ImaginaryRoot::NegativeRoot)
+              ? (ratio <= 1.0 ? -0.5 : 0.5) / factor
+              : 0.0;
+      dcs = prefactor_ * dfactor * inv_scale * dtau;
+    }
     for (; g < group_end_[j]; ++g) {
-      const double u = std::max(0.0, u_start + cs * (log_height_[g] - log_start));
+      const double arg = u_start + cs * (log_height_[g] - log_start);
+      const double u = std::max(0.0, arg);
       speed[g] = u;
       const double rx = u - vx_[g];
-      tau -= drag_rate(factors_[g], rx * rx + vperp2_[g]) * rx * inv_area_;
+      const double q = rx * rx + vperp2_[g];
+      const double root = fast_cbrt(q);
+      const double t = factors_[g].a23 + root;
+      const double sqrt_t = std::sqrt(t);
+      const double rate = factors_[g].coefficient * t * sqrt_t;  // = drag_rate(factors_[g], q)
+      tau -= rate * rx * inv_area_;
+      if constexpr (kWithSlope) {
+        const double du = arg > 0.0 ? du_start + dcs * (log_height_[g] - log_start) : 0.0;
+        // d rate/du = coefficient (3/2) sqrt(t) dt/du, dt/du = (2/3) rx cbrt(q)/q.
+        const double dt_du = q > 0.0 ? (2.0 / 3.0) * rx * root / q : 0.0;
+        const double drag_du = (factors_[g].coefficient * 1.5 * sqrt_t * dt_du * rx + rate) * inv_area_;
+        dtau -= drag_du * du;
+      }
     }
-    u_start = std::max(0.0, u_start + cs * (group_log_top_[j] - log_start));
+    const double top_arg = u_start + cs * (group_log_top_[j] - log_start);
+    if constexpr (kWithSlope) du_start = top_arg > 0.0 ? du_start + dcs * (group_log_top_[j] - log_start) : 0.0;
+    u_start = std::max(0.0, top_arg);
     log_start = group_log_top_[j];
   }
+  if constexpr (kWithSlope) slope = dtau;
   return tau;
+}
+
+double CoupledWind::sweep(double bed_particle_stress, std::vector<double>& speed) const {
+  double unused = 0.0;
+  return sweep_impl<false>(bed_particle_stress, speed, unused);
+}
+
+double CoupledWind::sweep_with_slope(double bed_particle_stress, std::vector<double>& speed,
+                                     double& slope) const {
+  return sweep_impl<true>(bed_particle_stress, speed, slope);
 }
 
 double CoupledWind::residual(const core::ParticleState& state, const Eigen::Matrix3Xd& v,
@@ -218,12 +263,21 @@ double CoupledWind::residual(const core::ParticleState& state, const Eigen::Matr
   return sweep(bed_particle_stress, speed_);
 }
 
+std::pair<double, double> CoupledWind::residual_and_slope(const core::ParticleState& state,
+                                                          const Eigen::Matrix3Xd& v, double bed_height,
+                                                          double bed_particle_stress) {
+  gather(state, v, bed_height);
+  double slope = 0.0;
+  const double r = sweep_with_slope(bed_particle_stress, speed_, slope);
+  return {r, slope};
+}
+
 void CoupledWind::solve_root(WindStepReport& report) {
   const double ftol = params_.tolerance * stress_scale_;
   double best_abs = std::numeric_limits<double>::infinity();
   double prev_tau = 0.0, prev_r = 0.0, secant = 0.0;
-  auto evaluate = [&](double tau) {
-    const double r = sweep(tau, speed_);
+  auto evaluate = [&](double tau, double* slope = nullptr) {
+    const double r = slope ? sweep_with_slope(tau, speed_, *slope) : sweep(tau, speed_);
     if (report.sweeps > 0 && tau != prev_tau) secant = (r - prev_r) / (tau - prev_tau);
     prev_tau = tau;
     prev_r = r;
@@ -241,14 +295,17 @@ void CoupledWind::solve_root(WindStepReport& report) {
   };
   // Bracket: R(t0) > 0 puts the root in [t0 - R(t0), t0] because D(root) >= D(t0); the
   // mirror argument covers R(t0) < 0. Round-off can leave the far end on the same side, in
-  // which case the fixed-point step is repeated. The second guess divides by the slope of R
-  // remembered from the previous step (a secant, kept only when >= 1, so the guess stays in
-  // that exact bracket): the slope changes little between steps, and this guess lands near
-  // the root where t0 - R(t0) overshoots by the factor slope (4.37 -> 2.87 sweeps per step
-  // at u* = 1.2 m/s, issue 14).
-  double a = warm_start_, fa = evaluate(a);
+  // which case the fixed-point step is repeated. The second guess is a Newton step: the
+  // first sweep also carries dR/dtau_b (>= 1, so the guess stays in that exact bracket);
+  // where that slope is not finite (a cell at the branch point tau_p = rho u*^2) the slope
+  // remembered from the previous step (a secant, kept only when >= 1) stands in. Sweeps per
+  // step at u* = 1.2 / 1.8 m/s (issue 14): 4.59 / 4.69 with t0 - R(t0), 3.06 / 3.30 with the
+  // remembered slope, 2.70 / 2.54 with the Newton step.
+  double slope_at_a = 0.0;
+  double a = warm_start_, fa = evaluate(a, &slope_at_a);
   if (std::abs(fa) < ftol) return;
-  double b = a - fa / slope_, fb = evaluate(b);
+  const double newton = std::isfinite(slope_at_a) && slope_at_a >= 1.0 ? slope_at_a : slope_;
+  double b = a - fa / newton, fb = evaluate(b);
   while (std::abs(fb) >= ftol && (fa > 0.0) == (fb > 0.0) && report.sweeps < params_.max_sweeps) {
     a = b;
     fa = fb;

@@ -72,6 +72,12 @@ class CoupledWind {
                                 const Eigen::Matrix3Xd& half_step_velocity, double bed_height,
                                 double bed_particle_stress);
 
+  /// R(tau_b) [Pa] and dR/dtau_b [-] of one sweep, as the root finder's first evaluation of a
+  /// step computes them (exposed for tests).
+  [[nodiscard]] std::pair<double, double> residual_and_slope(const core::ParticleState& state,
+                                                             const Eigen::Matrix3Xd& half_step_velocity,
+                                                             double bed_height, double bed_particle_stress);
+
   /// Forgets the warm start, the relaxed stress field and the instability history.
   void reset();
 
@@ -90,6 +96,12 @@ class CoupledWind {
   [[nodiscard]] const DragFactors& grain_factors(const core::ParticleState& state, Eigen::Index i);
   [[nodiscard]] double log_top_of(std::size_t cell);
   [[nodiscard]] double sweep(double bed_particle_stress, std::vector<double>& speed) const;
+  /// R as sweep(), and dR/dtau_b [-] of that sweep in `slope` (>= 1 where finite).
+  [[nodiscard]] double sweep_with_slope(double bed_particle_stress, std::vector<double>& speed,
+                                        double& slope) const;
+  template <bool kWithSlope>
+  [[nodiscard]] double sweep_impl(double bed_particle_stress, std::vector<double>& speed,
+                                  double& slope) const;
   void solve_root(WindStepReport& report);
   void relax(WindStepReport& report, double time);
   void drag_from_profile();

@@ -271,11 +271,12 @@ TEST(CoupledWind, ValidationListsEveryProblem) {
   }
 }
 
-// The root finder's second guess divides R(t0) by the slope of R remembered from the previous
-// step. On a perturbed copy of the same cloud (the grains a step later, as it were) the
-// remembered slope must save sweeps over the slope-1 guess t0 - R(t0), reach the same
-// tolerance, and be carried by save_state()/restore_state().
-TEST(CoupledWind, TheRememberedSlopeSavesSweepsAndIsCheckpointed) {
+// The root finder's second guess is a Newton step with the first sweep's dR/dtau_b; where
+// that slope is not finite or below 1 it divides by the slope remembered from the previous
+// step (a secant) instead. That slope is solver memory: save_state()/restore_state() must
+// carry it bit for bit, and a slope below 1 (a guess that could leave the exact bracket) is
+// refused. (TheSweepsSlopeIsTheDerivativeOfTheResidual checks the Newton slope itself.)
+TEST(CoupledWind, TheRememberedSlopeIsCheckpointed) {
   core::Rng rng(kSeed + 7);
   const double h = 3.5 * kDiameter;
   auto s = bed_and_cloud(rng, 250, h, h + 60 * kDiameter, 1.0, 6.0);
@@ -284,29 +285,23 @@ TEST(CoupledWind, TheRememberedSlopeSavesSweepsAndIsCheckpointed) {
   CoupledWind wind(p, box);
   auto f = zero_forces(s);
   ASSERT_TRUE(wind.apply(s, s.velocity, h, 0.0, f).converged);
-  std::vector<double> saved = wind.save_state();
-  const double slope = saved.back();
-  EXPECT_GT(slope, 1.0);  // the drag falls as tau_b rises: dR/dtau_b = 1 - dD/dtau_b > 1
-
+  const std::vector<double> saved = wind.save_state();
+  EXPECT_GT(saved.back(), 1.0);  // the drag falls as tau_b rises: dR/dtau_b = 1 - dD/dtau_b > 1
+  CoupledWind restored(p, box);
+  restored.restore_state(saved);
+  EXPECT_EQ(restored.save_state(), saved);
+  // Both continue identically: the same forces in the next step.
   auto later = s;
-  later.velocity.row(0) *= 0.97;  // the grains have picked up less speed: a new root
-  auto sweeps_from = [&](std::vector<double> state) {
-    CoupledWind w(p, box);
-    w.restore_state(state);
-    auto g = zero_forces(later);
-    const auto r = w.apply(later, later.velocity, h, 1e-5, g);
-    EXPECT_TRUE(r.converged);
-    EXPECT_LT(std::abs(r.residual), p.tolerance * stress_scale(p));
-    return r.sweeps;
-  };
-  const int remembered = sweeps_from(saved);
-  std::vector<double> unit_slope = saved;
-  unit_slope.back() = 1.0;
-  const int without = sweeps_from(unit_slope);
-  EXPECT_LT(remembered, without) << "slope " << slope;
+  later.velocity.row(0) *= 0.97;
+  auto f1 = zero_forces(later), f2 = zero_forces(later);
+  const auto r1 = wind.apply(later, later.velocity, h, 1e-5, f1);
+  const auto r2 = restored.apply(later, later.velocity, h, 1e-5, f2);
+  EXPECT_TRUE(r1.converged);
+  EXPECT_EQ(r1.sweeps, r2.sweeps);
+  EXPECT_EQ(f1, f2);
 
   std::vector<double> bad = saved;
-  bad.back() = 0.5;  // below 1 the guess could leave the exact bracket
+  bad.back() = 0.5;
   CoupledWind w(p, box);
   EXPECT_THROW(w.restore_state(bad), std::invalid_argument);
 }
@@ -338,5 +333,33 @@ TEST(CoupledWind, TheGrainsAreSortedAsAfreshWhateverTheLastStepsOrder) {
     CoupledWind fresh_small(p, box);
     EXPECT_EQ(reused.residual(smaller, smaller.velocity, h, tau),
               fresh_small.residual(smaller, smaller.velocity, h, tau)) << newcomers;
+  }
+}
+
+// The root finder's Newton step needs dR/dtau_b from the first sweep: it must be the
+// derivative of R (central differences, away from the kinks where u = max(0, ...) switches),
+// be >= 1 (so the step stays in the exact bracket), and leave R itself the same bits.
+TEST(CoupledWind, TheSweepsSlopeIsTheDerivativeOfTheResidual) {
+  const auto box = paper_box();
+  for (const auto option : {wind::ImaginaryRoot::NegativeRoot, wind::ImaginaryRoot::Zero}) {
+    for (const int aloft : {20, 150, 400}) {
+      core::Rng rng(kSeed + 11 + static_cast<std::uint64_t>(aloft));
+      const double h = 3.5 * kDiameter;
+      auto s = bed_and_cloud(rng, aloft, h, h + 60 * kDiameter, -1.0, 8.0);
+      WindParams p;
+      p.imaginary_root = option;
+      CoupledWind wind(p, box);
+      // Below and above rho u*^2 (the imaginary-root branch for the lowest cells).
+      for (const double fraction : {-0.3, 0.1, 0.5, 0.9, 1.2, 1.6}) {
+        const double tau = fraction * stress_scale(p);
+        const auto [r, slope] = wind.residual_and_slope(s, s.velocity, h, tau);
+        EXPECT_EQ(r, wind.residual(s, s.velocity, h, tau));
+        const double step = 1e-6 * stress_scale(p);
+        const double numeric = (wind.residual(s, s.velocity, h, tau + step) -
+                                wind.residual(s, s.velocity, h, tau - step)) / (2.0 * step);
+        EXPECT_GE(slope, 1.0) << fraction << " " << aloft;
+        EXPECT_NEAR(slope, numeric, 1e-4 * numeric) << "tau = " << fraction << " rho u*^2, " << aloft << " aloft";
+      }
+    }
   }
 }
