@@ -209,33 +209,24 @@ double CoupledWind::sweep_impl(double bed_particle_stress, std::vector<double>& 
     const double ratio = tau * inv_scale;
     const double factor = stress_factor(ratio, params_.imaginary_root);
     const double cs = prefactor_ * factor;
+    // Infinite at the branch point (ratio = 1), where the caller falls back.
     double dcs = 0.0;
-    if constexpr (kWithSlope) {
-      // d factor / d ratio: -1/(2 S) on both branches of S = +-sqrt(|1 - ratio|) (infinite at
-      // the branch point, where the caller falls back), 0 for ImaginaryRoot::Zero above it.
-      const double dfactor =
-          (ratio <= 1.0 || params_.imaginary_root == ImaginaryRoot::NegativeRoot)
-              ? (ratio <= 1.0 ? -0.5 : 0.5) / factor
-              : 0.0;
-      dcs = prefactor_ * dfactor * inv_scale * dtau;
-    }
+    if constexpr (kWithSlope)
+      dcs = prefactor_ * stress_factor_slope(ratio, params_.imaginary_root, factor) * inv_scale * dtau;
     for (; g < group_end_[j]; ++g) {
       const double arg = u_start + cs * (log_height_[g] - log_start);
       const double u = std::max(0.0, arg);
       speed[g] = u;
       const double rx = u - vx_[g];
       const double q = rx * rx + vperp2_[g];
-      const double root = fast_cbrt(q);
-      const double t = factors_[g].a23 + root;
-      const double sqrt_t = std::sqrt(t);
-      const double rate = factors_[g].coefficient * t * sqrt_t;  // = drag_rate(factors_[g], q)
-      tau -= rate * rx * inv_area_;
       if constexpr (kWithSlope) {
+        const DragRateSlope d = drag_rate_and_slope(factors_[g], rx, q);
+        tau -= d.rate * rx * inv_area_;
+        // d(rate rx)/du, the clamp u = max(0, arg) passing the derivative only where open.
         const double du = arg > 0.0 ? du_start + dcs * (log_height_[g] - log_start) : 0.0;
-        // d rate/du = coefficient (3/2) sqrt(t) dt/du, dt/du = (2/3) rx cbrt(q)/q.
-        const double dt_du = q > 0.0 ? (2.0 / 3.0) * rx * root / q : 0.0;
-        const double drag_du = (factors_[g].coefficient * 1.5 * sqrt_t * dt_du * rx + rate) * inv_area_;
-        dtau -= drag_du * du;
+        dtau -= (d.d_rate_dx * rx + d.rate) * inv_area_ * du;
+      } else {
+        tau -= drag_rate(factors_[g], q) * rx * inv_area_;
       }
     }
     const double top_arg = u_start + cs * (group_log_top_[j] - log_start);

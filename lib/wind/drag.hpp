@@ -38,6 +38,15 @@ struct DragFactors {
 /// C_D |u_r| times the coefficient, i.e. |F_d| / |u_r| [kg/s], from |u_r|^2 [m^2/s^2].
 [[nodiscard]] inline double drag_rate(const DragFactors& f, double relative_speed_squared);
 
+/// drag_rate (the same bits) and its derivative with respect to the x component rx of the
+/// relative velocity [kg/m], for |u_r|^2 = rx^2 + perpendicular^2; the wind's Newton step.
+struct DragRateSlope {
+  double rate = 0.0;     ///< [kg/s]
+  double d_rate_dx = 0.0;  ///< d rate / d rx [kg/m]
+};
+[[nodiscard]] inline DragRateSlope drag_rate_and_slope(const DragFactors& f, double rx,
+                                                       double relative_speed_squared);
+
 /// Terminal velocity [m/s] of a grain falling in still fluid: the root of |F_d(w)| = m g,
 /// found by bisection to machine precision (for tests and documentation).
 [[nodiscard]] double settling_velocity(double diameter, double grain_density, double gravity,
@@ -57,5 +66,16 @@ inline double drag_rate(const DragFactors& f, double relative_speed_squared) {
   // gives the same bits in every build and with every libm (fast_cbrt.hpp).
   const double t = f.a23 + fast_cbrt(relative_speed_squared);
   return f.coefficient * t * std::sqrt(t);
+}
+
+inline DragRateSlope drag_rate_and_slope(const DragFactors& f, double rx, double relative_speed_squared) {
+  const double q = relative_speed_squared;
+  const double root = fast_cbrt(q);
+  const double t = f.a23 + root;
+  const double sqrt_t = std::sqrt(t);
+  // d rate/drx = coefficient (3/2) sqrt(t) dt/drx with dt/drx = (2/3) rx cbrt(q)/q (0 at q = 0,
+  // where the grain moves with the air and the cube root's slope is unbounded).
+  const double dt_dx = q > 0.0 ? (2.0 / 3.0) * rx * root / q : 0.0;
+  return {f.coefficient * t * sqrt_t, f.coefficient * 1.5 * sqrt_t * dt_dx};
 }
 }  // namespace saltation::wind

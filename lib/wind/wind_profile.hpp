@@ -18,6 +18,9 @@ namespace saltation::wind {
 /// S of Eq. (1) for the stress ratio x = tau_p/(rho_f u*^2) [-]: sqrt(1 - x) for x <= 1, and
 /// for x > 1 (imaginary root) -sqrt(x - 1) or 0 as chosen (model.md §5).
 [[nodiscard]] inline double stress_factor(double stress_ratio, ImaginaryRoot option);
+/// dS/dx [-] at x = stress_ratio, given S = stress_factor(x, option): -1/(2S) for x <= 1,
+/// +1/(2S) on the negative root (both infinite at the branch point x = 1), 0 for the zero root.
+[[nodiscard]] inline double stress_factor_slope(double stress_ratio, ImaginaryRoot option, double factor);
 
 class WindProfile {
  public:
@@ -72,6 +75,11 @@ class WindProfile {
 inline double stress_factor(double stress_ratio, ImaginaryRoot option) {
   if (stress_ratio <= 1.0) return std::sqrt(1.0 - stress_ratio);
   return option == ImaginaryRoot::NegativeRoot ? -std::sqrt(stress_ratio - 1.0) : 0.0;
+}
+
+inline double stress_factor_slope(double stress_ratio, ImaginaryRoot option, double factor) {
+  if (stress_ratio <= 1.0) return -0.5 / factor;
+  return option == ImaginaryRoot::NegativeRoot ? 0.5 / factor : 0.0;
 }
 
 }  // namespace saltation::wind

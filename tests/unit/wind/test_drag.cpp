@@ -92,3 +92,21 @@ TEST(Drag, GrainReleasedInStillAirReachesTheSettlingVelocity) {
   const double w = wind::settling_velocity(d, rho_p, g, p);
   EXPECT_NEAR(-v / w, 1.0, kTransientAndStepError);
 }
+
+// The Newton step of the coupled wind differentiates the drag: the rate must be drag_rate's
+// bits and the slope d rate/d rx its derivative (central differences), for slow and fast,
+// forward and backward relative velocities, with and without a perpendicular part.
+TEST(Drag, RateAndSlopeAreTheRateAndItsDerivative) {
+  const wind::DragFactors f = wind::drag_factors(2.1e-4, DragParams{});
+  for (const double perp2 : {0.0, 0.04, 2.0})
+    for (const double rx : {-7.0, -0.3, 0.01, 0.2, 1.5, 12.0}) {
+      const wind::DragRateSlope d = wind::drag_rate_and_slope(f, rx, rx * rx + perp2);
+      EXPECT_EQ(d.rate, wind::drag_rate(f, rx * rx + perp2));
+      const double h = 1e-6 * std::abs(rx);
+      const double numeric = (wind::drag_rate(f, (rx + h) * (rx + h) + perp2) -
+                              wind::drag_rate(f, (rx - h) * (rx - h) + perp2)) / (2.0 * h);
+      // Truncation ~h^2, plus the difference quotient's round-off, ~eps rate / h.
+      EXPECT_NEAR(d.d_rate_dx, numeric, 1e-6 * std::abs(numeric) + 4e-16 * d.rate / h) << rx << " " << perp2;
+    }
+  EXPECT_EQ(wind::drag_rate_and_slope(f, 0.0, 0.0).d_rate_dx, 0.0);  // at rest in the air
+}

@@ -196,3 +196,16 @@ TEST(WindProfile, SampleAndStressAccessors) {
   EXPECT_EQ(profile.particle_stress(h - 1e-3), 0.0);
   EXPECT_THROW(profile.sample(z, std::span<double>(u.data(), 2)), std::invalid_argument);
 }
+
+// The derivative of S that the wind's Newton step uses, on both sides of the branch point.
+TEST(StressFactor, SlopeIsTheDerivativeOnEveryBranch) {
+  for (const auto option : {wind::ImaginaryRoot::NegativeRoot, wind::ImaginaryRoot::Zero})
+    for (const double x : {-0.5, 0.2, 0.9, 1.1, 1.7}) {
+      const double h = 1e-7;
+      const double numeric =
+          (wind::stress_factor(x + h, option) - wind::stress_factor(x - h, option)) / (2.0 * h);
+      const double slope = wind::stress_factor_slope(x, option, wind::stress_factor(x, option));
+      EXPECT_NEAR(slope, numeric, 1e-6 * std::abs(numeric) + 1e-12) << x;
+    }
+  EXPECT_TRUE(std::isinf(wind::stress_factor_slope(1.0, wind::ImaginaryRoot::NegativeRoot, 0.0)));
+}
