@@ -13,6 +13,7 @@
 #include "integrate/granular_bed.hpp"
 #include "integrate/verlet.hpp"
 #include "lammps_data.hpp"
+#include "neighbor/cell_list.hpp"
 
 namespace {
 using namespace saltation;
@@ -109,6 +110,24 @@ void BM_VerletRebuild(benchmark::State& bm) {
   bm.SetItemsProcessed(bm.iterations() * static_cast<std::int64_t>(setup.state.size()));
 }
 BENCHMARK(BM_VerletRebuild);
+
+// The cell search alone, with the periodic image from the cell offset (find_pairs) and
+// chosen pair by pair (the same pairs in the same order), side by side.
+void find_pairs(benchmark::State& bm, bool shifted) {
+  const auto& setup = lammps_setup();
+  neighbor::CellList cells;
+  cells.build(setup.state.position, setup.box, 2.0 * setup.state.radius.maxCoeff() + setup.skin);
+  neighbor::PairList pairs;
+  for (auto _ : bm) {
+    benchmark::DoNotOptimize(shifted ? cells.find_pairs(setup.state.position, setup.state.radius, setup.box, setup.skin, pairs)
+                                     : cells.find_pairs_minimum_image(setup.state.position, setup.state.radius,
+                                                                      setup.box, setup.skin, pairs));
+    benchmark::DoNotOptimize(pairs.first.data());
+  }
+  bm.SetItemsProcessed(bm.iterations() * static_cast<std::int64_t>(setup.state.size()));
+}
+BENCHMARK_CAPTURE(find_pairs, shifted, true);
+BENCHMARK_CAPTURE(find_pairs, minimum_image, false);
 
 void BM_VerletCheck(benchmark::State& bm) {
   const auto& setup = lammps_setup();

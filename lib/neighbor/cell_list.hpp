@@ -29,8 +29,17 @@ class CellList {
   /// minimum image, and contacts through other images are not seen. Pairs come in cell
   /// order (good locality for the force loop), each with first < second. Returns the
   /// number of distance checks made (the work, for callers that weigh a rebuild).
+  /// Not const: it copies the coordinates into cell order first (kept between calls).
   std::size_t find_pairs(const Eigen::Matrix3Xd& position, const Eigen::VectorXd& radius,
-                  const core::PeriodicBox& box, double skin, PairList& out) const;
+                         const core::PeriodicBox& box, double skin, PairList& out);
+  /// The same pairs in the same order, the periodic image chosen pair by pair (what
+  /// find_pairs does in a grid fewer than kShiftCells cells across); for the tests that
+  /// check find_pairs' shifts against it.
+  std::size_t find_pairs_minimum_image(const Eigen::Matrix3Xd& position, const Eigen::VectorXd& radius,
+                                       const core::PeriodicBox& box, double skin, PairList& out);
+  /// Cells across x and y from which find_pairs adds each neighbour cell's periodic shift
+  /// instead of choosing the image pair by pair.
+  static constexpr int kShiftCells = 5;
 
   [[nodiscard]] std::array<int, 3> cell_counts() const { return {nx_, ny_, nz_}; }
 
@@ -61,6 +70,14 @@ class CellList {
   /// after a build and kept: summed afresh for every skipped layer it cost more than the
   /// visits it saved, and computed for every cell at each build more again (measured).
   [[nodiscard]] std::uint32_t stencil_count(int ix, int iy, int iz) const;
+  void check_binned(const Eigen::Matrix3Xd& position, const char* who) const;
+  /// At least 3 cells across x and y: each cell with itself and its 13 forward cells.
+  template <bool kMinimumImage>
+  std::size_t find_pairs_half_stencil(const Eigen::Matrix3Xd& position, const Eigen::VectorXd& radius,
+                                      const core::PeriodicBox& box, double skin, PairList& out);
+  /// Fewer: every distinct neighbour cell, keeping j > i.
+  std::size_t find_pairs_full_stencil(const Eigen::Matrix3Xd& position, const Eigen::VectorXd& radius,
+                                      const core::PeriodicBox& box, double skin, PairList& out) const;
 
   int nx_ = 0, ny_ = 0, nz_ = 0;
   double inv_wx_ = 0.0, inv_wy_ = 0.0, inv_wz_ = 0.0;  ///< cells per metre [1/m]
@@ -71,6 +88,7 @@ class CellList {
   std::vector<std::uint32_t> sorted_;                  ///< grain indices ordered by cell
   std::vector<std::uint32_t> cursor_;                  ///< scratch for the counting sort
   std::vector<std::uint32_t> layer_count_;             ///< grains binned per z layer
+  std::vector<double> xs_, ys_, zs_, rs_;               ///< find_pairs' coordinates in cell order
   static constexpr std::uint32_t kUnknown = 0xffffffffu;
   mutable std::vector<std::uint32_t> stencil_memo_;    ///< stencil_count() per cell, or kUnknown
   // Unique neighbour cell offsets in x and y (in a box only one or two cells wide, -1 and

@@ -125,6 +125,55 @@ TEST(CellList, GrainsAboveTheTopAndBelowTheWallAreClampedNotLost) {
   expect_matches_brute_force(s, box, 0.5 * d, "grains outside 0 <= z <= H");
 }
 
+// find_pairs adds each neighbour cell's periodic shift where the grid is at least
+// kShiftCells across; that must be the image minimum_image_1d picks for every pair, in the
+// same order with the same work, or rebuilds and force sums would change.
+void expect_shifts_match_minimum_image(const ParticleState& s, const PeriodicBox& box, double skin,
+                                       const std::string& what) {
+  CellList cells;
+  cells.build(s.position, box, 2.0 * s.radius.maxCoeff() + skin);
+  ASSERT_GE(cells.cell_counts()[0], CellList::kShiftCells) << what;
+  ASSERT_GE(cells.cell_counts()[1], CellList::kShiftCells) << what;
+  PairList shifted, chosen;
+  const std::size_t shifted_work = cells.find_pairs(s.position, s.radius, box, skin, shifted);
+  const std::size_t chosen_work = cells.find_pairs_minimum_image(s.position, s.radius, box, skin, chosen);
+  EXPECT_EQ(shifted.first, chosen.first) << what;
+  EXPECT_EQ(shifted.second, chosen.second) << what;
+  EXPECT_EQ(shifted_work, chosen_work) << what;
+  expect_matches_brute_force(s, box, skin, what);
+}
+
+TEST(CellList, ShiftedImagesAreTheMinimumImagesInTheSameOrder) {
+  Rng rng(41);
+  const double skin = 0.2 * d;
+  // The default box's footprint (34 x 5 cells), a dense bed and grains up to 60 d.
+  const PeriodicBox paper{.length_x = 50 * d, .length_y = 7.5 * d, .height = 400 * d};
+  ParticleState bed = random_grains(1400, paper, rng, 0.0, 5 * d);
+  const ParticleState aloft = random_grains(200, paper, rng, 5 * d, 60 * d);
+  for (std::size_t i = 0; i < aloft.size(); ++i) bed.add_grain(aloft.position.col(i), aloft.radius[i], 2650.0);
+  expect_shifts_match_minimum_image(bed, paper, skin, "paper box");
+  // Exactly kShiftCells cells across, grains crowded at the periodic edges x, y = 0 and
+  // just below L, where every pair of the edge cells is across the boundary.
+  const double cut = 2.0 * 0.65 * d + skin;
+  const PeriodicBox tight{.length_x = (CellList::kShiftCells + 0.01) * cut, .length_y = (CellList::kShiftCells + 0.01) * cut,
+                          .height = 6 * cut};
+  ParticleState edges;
+  for (int k = 0; k < 300; ++k) {
+    auto edge = [&](double length) {
+      const double u = uniform(rng, 0.0, 0.6 * cut);
+      return k % 2 == 0 ? u : std::nextafter(length - u, 0.0);
+    };
+    const Eigen::Vector3d x(k % 3 == 0 ? uniform(rng, 0.0, tight.length_x) : edge(tight.length_x),
+                            k % 5 == 0 ? uniform(rng, 0.0, tight.length_y) : edge(tight.length_y),
+                            uniform(rng, 0.0, 6 * cut));
+    edges.add_grain(x, uniform(rng, 0.7 * d, 1.3 * d), 2650.0);
+  }
+  edges.add_grain(Eigen::Vector3d(0.0, 0.0, cut), 1.3 * d, 2650.0);
+  edges.add_grain(Eigen::Vector3d(std::nextafter(tight.length_x, 0.0), std::nextafter(tight.length_y, 0.0), cut),
+                  1.3 * d, 2650.0);
+  expect_shifts_match_minimum_image(edges, tight, skin, "5 x 5 cells, grains at the edges");
+}
+
 TEST(CellList, RejectsBadCellSize) {
   CellList cells;
   const PeriodicBox box{.length_x = 1, .length_y = 1, .height = 1};
