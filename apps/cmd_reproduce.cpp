@@ -229,7 +229,15 @@ void reproduce(const ReproduceArgs& args) {
   if (const double lo = reproduction::lowest_all_sustained(reproduction::transport_table(folder, rest_points, sustain));
       std::isfinite(lo))
     inputs.threshold_fit_min_shear_velocity = lo;
+  app::ProgressPrinter analysis_progress("analysis");
+  std::size_t analysed = 0;
+  inputs.progress = [&](std::size_t done, std::size_t total, const std::string& what) {
+    analysed = done;
+    analysis_progress.update(static_cast<double>(done) / static_cast<double>(total),
+                             fmt::format("{}/{} points: {}", done, total, what));
+  };
   nlohmann::json fits = reproduction::analyse_sweep(inputs);
+  analysis_progress.finish(fmt::format("{} points (selections x u*, and the time-step check) fitted", analysed));
   reproduction::ThresholdFitRange range{0.0, args.threshold_fit_max};
   fits["threshold"] = reproduction::threshold_report(
       folder, rest_points, descent ? reproduction::descent_points(*descent) : std::vector<reproduction::ThresholdPoint>{},

@@ -30,8 +30,9 @@ void disable_gsl_abort() {
 
 struct Problem {
   const FitModel* model;
-  std::span<const double> x, y, sigma;
+  std::span<const double> x, y;
   std::size_t p;
+  std::vector<double> weight;  // 1/σ_i, computed once (empty: unweighted)
   std::string error;  // first exception thrown by the model (C frames must not unwind)
   // With model->batch: the values and Jacobian at `cached_at` (the last residual evaluation).
   std::vector<double> cached_at, values, jacobian;
@@ -48,7 +49,7 @@ void evaluate_batch(Problem& pr, std::span<const double> b) {
 }
 
 double inverse_sigma(const Problem& pr, std::size_t i) {
-  return pr.sigma.empty() ? 1.0 : 1.0 / pr.sigma[i];
+  return pr.weight.empty() ? 1.0 : pr.weight[i];
 }
 
 // Weighted residual r_i = (f(x_i) − y_i)/σ_i. The weights are applied here, not through
@@ -56,15 +57,18 @@ double inverse_sigma(const Problem& pr, std::size_t i) {
 int residual_callback(const gsl_vector* params, void* data, gsl_vector* f) {
   auto& pr = *static_cast<Problem*>(data);
   const std::span<const double> b(params->data, pr.p);
+  // Written through the data pointer: gsl_vector_set is an out-of-line call with a range
+  // check per element (a tenth of the analysis' time, measured), for the same values.
+  double* out = f->data;
+  const std::size_t stride = f->stride;
   try {
     if (pr.model->batch) {
       evaluate_batch(pr, b);
-      for (std::size_t i = 0; i < pr.x.size(); ++i)
-        gsl_vector_set(f, i, (pr.values[i] - pr.y[i]) * inverse_sigma(pr, i));
+      for (std::size_t i = 0; i < pr.x.size(); ++i) out[i * stride] = (pr.values[i] - pr.y[i]) * inverse_sigma(pr, i);
       return GSL_SUCCESS;
     }
     for (std::size_t i = 0; i < pr.x.size(); ++i)
-      gsl_vector_set(f, i, (pr.model->value(b, pr.x[i]) - pr.y[i]) * inverse_sigma(pr, i));
+      out[i * stride] = (pr.model->value(b, pr.x[i]) - pr.y[i]) * inverse_sigma(pr, i);
   } catch (const std::exception& e) {
     if (pr.error.empty()) pr.error = e.what();
     return GSL_EBADFUNC;
@@ -76,18 +80,21 @@ int jacobian_callback(const gsl_vector* params, void* data, gsl_matrix* jac) {
   auto& pr = *static_cast<Problem*>(data);
   const std::span<const double> b(params->data, pr.p);
   std::vector<double> grad(pr.p);
+  double* out = jac->data;  // row i at i * tda, as in residual_callback
+  const std::size_t tda = jac->tda;
   try {
     if (pr.model->batch) {
       evaluate_batch(pr, b);
-      for (std::size_t i = 0; i < pr.x.size(); ++i)
-        for (std::size_t k = 0; k < pr.p; ++k)
-          gsl_matrix_set(jac, i, k, pr.jacobian[i * pr.p + k] * inverse_sigma(pr, i));
+      for (std::size_t i = 0; i < pr.x.size(); ++i) {
+        const double w = inverse_sigma(pr, i);
+        for (std::size_t k = 0; k < pr.p; ++k) out[i * tda + k] = pr.jacobian[i * pr.p + k] * w;
+      }
       return GSL_SUCCESS;
     }
     for (std::size_t i = 0; i < pr.x.size(); ++i) {
       pr.model->gradient(b, pr.x[i], grad);
-      for (std::size_t k = 0; k < pr.p; ++k)
-        gsl_matrix_set(jac, i, k, grad[k] * inverse_sigma(pr, i));
+      const double w = inverse_sigma(pr, i);
+      for (std::size_t k = 0; k < pr.p; ++k) out[i * tda + k] = grad[k] * w;
     }
   } catch (const std::exception& e) {
     if (pr.error.empty()) pr.error = e.what();
@@ -260,7 +267,9 @@ FitSummary fit_curve(const FitModel& model, std::span<const double> x, std::span
   }
 
   const std::size_t n = x.size(), p = initial.size();
-  Problem pr{&model, x, y, sigma, p, {}, {}, {}, {}};
+  Problem pr{&model, x, y, p, {}, {}, {}, {}, {}};
+  pr.weight.resize(sigma.size());
+  for (std::size_t i = 0; i < sigma.size(); ++i) pr.weight[i] = 1.0 / sigma[i];
   gsl_multifit_nlinear_fdf fdf{};
   fdf.f = residual_callback;
   fdf.df = model.gradient ? jacobian_callback : nullptr;

@@ -110,10 +110,23 @@ json line_json(const analysis::LineFit& line) {
   return j;
 }
 
-json analyse_selection(const AnalysisInputs& in, const std::string& sel) {
+// Counts the analysed points for AnalysisInputs::progress.
+struct Progress {
+  const AnalysisInputs& in;
+  std::size_t done = 0, total = 0;
+  void step(const std::string& what) {
+    ++done;
+    if (in.progress) in.progress(done, total, what);
+  }
+};
+
+json analyse_selection(const AnalysisInputs& in, const std::string& sel, Progress& progress) {
   json points = json::array();
   std::uint64_t seed = in.bootstrap_seed;
-  for (const auto& p : in.points) points.push_back(analyse_point(in, p, sel, seed++));
+  for (const auto& p : in.points) {
+    points.push_back(analyse_point(in, p, sel, seed++));
+    progress.step(fmt::format("{} at {}", sel, p.label));
+  }
   std::vector<double> u, qs, qse, ms, mse, ls, lse, vs;
   for (const auto& p : points) {
     u.push_back(p["shear_velocity"]);
@@ -186,7 +199,8 @@ nlohmann::json analyse_sweep(const AnalysisInputs& in) {
   // is one (docs/transport-base.md), else the first recorded selection (the solid-fraction h).
   const std::string preferred = has_family ? transport_base_selection(0.5) : selections.front();
   std::stable_partition(selections.begin(), selections.end(), [&](const std::string& s) { return s == preferred; });
-  for (const auto& name : selections) tables.push_back(analyse_selection(in, name));
+  Progress progress{in, 0, selections.size() * in.points.size() + in.dt_check.size()};
+  for (const auto& name : selections) tables.push_back(analyse_selection(in, name, progress));
   out = tables[0];  // the default meaning of "above the bed" at the top level
   out["samples"] = out["points"].empty() ? 0 : out["points"][0]["samples"].get<int>();
   out["figure1_shear_velocity"] = 1.2;
@@ -197,6 +211,7 @@ nlohmann::json analyse_sweep(const AnalysisInputs& in) {
     json checks = json::array();
     for (const auto& p : in.dt_check) {
       json half = analyse_point(in, p, out["selection"].get<std::string>(), in.bootstrap_seed + 1000);
+      progress.step(fmt::format("time-step check at {}", p.label));
       json ref;
       for (const auto& q : out["points"])
         if (std::abs(q["shear_velocity"].get<double>() - p.shear_velocity) < 1e-9) ref = q;

@@ -3,7 +3,9 @@
 // everything of model.md §9 for every meaning of "above the bed" (§8). Its result is
 // fits.json (read by scripts/plot_figures.py); reproduction/summaries.hpp turns it into
 // summary.csv and summary.md.
+#include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -35,6 +37,10 @@ struct AnalysisInputs {
   /// transport (reproduction/threshold_report.hpp); below it the points are off the transport
   /// branch and would pull the extrapolation. 0: no lower bound.
   double threshold_fit_min_shear_velocity = 0.0;
+  /// Called after each analysed point, with the points done and the total (every selection
+  /// x every u*, then the time-step check) and what was just done; may be empty. The
+  /// analysis of a full sweep takes minutes: this is what `reproduce` shows meanwhile.
+  std::function<void(std::size_t done, std::size_t total, const std::string& what)> progress;
 };
 
 /// Fits every selection; returns the JSON written to fits.json (all selections, the

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 #include <unistd.h>
 
 #include "core/random.hpp"
@@ -114,6 +115,24 @@ TEST_F(AnalysisPlanTest, RecoversTheSaturationLengthsAndTheSweepConstants) {
   EXPECT_EQ(s["lines_points"].get<int>(), 3);
   expect_in_interval(s["c"], kLengthSlope, "c");
   expect_in_interval(s["alpha"], kLengthSlope / (kSpeedPerShear * kSpeedPerShear), "alpha");
+}
+
+TEST_F(AnalysisPlanTest, ReportsProgressOncePerAnalysedPointUpToTheTotal) {
+  inputs_.dt_check.push_back(inputs_.points.front());  // the same file stands in for the half step
+  std::vector<std::size_t> done;
+  std::size_t total = 0;
+  std::string last;
+  inputs_.progress = [&](std::size_t d, std::size_t t, const std::string& what) {
+    done.push_back(d);
+    total = t;
+    last = what;
+  };
+  (void)analyse_sweep(inputs_);
+  const std::size_t expected = sim::kSelectionNames.size() * inputs_.points.size() + 1;
+  EXPECT_EQ(total, expected);
+  ASSERT_EQ(done.size(), expected);
+  for (std::size_t k = 0; k < done.size(); ++k) EXPECT_EQ(done[k], k + 1);
+  EXPECT_EQ(last, "time-step check at " + inputs_.points.front().label);
 }
 
 TEST_F(AnalysisPlanTest, WritesOneTableRowPerSelectionAndShearVelocity) {
