@@ -88,7 +88,7 @@ void run_fit(const FitArgs& a) {
   j["bootstrap_saturation_length_m"] = {
       {"status", to_string(boot.status)}, {"lower95", number(boot.lower)},
       {"upper95", number(boot.upper)}, {"median", number(boot.median)},
-      {"replicates", boot.replicates}, {"successful", boot.successful}, {"seed", a.seed}};
+      {"replicates", boot.replicates}, {"fitted", boot.fitted}, {"successful", boot.successful}, {"seed", a.seed}};
   j["plateau"] = {{"verdict", to_string(plat.verdict)}, {"message", plat.message},
                   {"time_s", {plat.begin_time, plat.end_time}},
                   {"mass_kg_per_m2", to_json(plat.mass)}, {"velocity_m_per_s", to_json(plat.velocity)},
@@ -112,8 +112,8 @@ void run_fit(const FitArgs& a) {
   row("Q_s", sat.saturated_flux, "kg/(m s)");
   row("x_0", sat.offset, "m");
   row("L_s (fit, 95 % t)", sat.saturation_length, "m");
-  fmt::print("  {:<22} [{:.6g}, {:.6g}] m ({}, {}/{} replicates)\n", "L_s bootstrap 95 %", boot.lower,
-             boot.upper, to_string(boot.status), boot.successful, boot.replicates);
+  fmt::print("  {:<22} [{:.6g}, {:.6g}] m ({}, {} converged of {} fitted of {} replicates)\n", "L_s bootstrap 95 %",
+             boot.lower, boot.upper, to_string(boot.status), boot.successful, boot.fitted, boot.replicates);
   fmt::print("  window: t in [{:.4g}, {:.4g}] s, {} points, {} iterations, {} points above it\n",
              sat.window_begin_time, sat.window_end_time, sat.window_points, sat.window_iterations,
              sat.points_above_window);

@@ -77,22 +77,24 @@ std::vector<std::string> RelaxationOptions::validate() const {
   return problems;
 }
 
-Relaxation relaxation_of(std::span<const double> time, std::span<const double> value,
-                         const RelaxationOptions& options) {
-  throw_if_invalid(options, "RelaxationOptions");
-  Relaxation r;
+namespace {
+
+// relaxation_of up to the fit: X_s, the entry time and the rate's window. Returns false
+// where that already decides the outcome (r.status and r.message say why).
+bool settle(std::span<const double> time, std::span<const double> value, const RelaxationOptions& options,
+            Relaxation& r) {
   r.rate = {nan, nan, nan, nan};
   r.entry_time = r.window_begin_time = r.amplitude = r.saturated = nan;
   const std::size_t n = time.size();
   if (value.size() != n || n < 2) {
     r.message = fmt::format("{} times and {} values (need equal sizes, at least 2)", n, value.size());
-    return r;
+    return false;
   }
   // A value may be undefined early on (V = Q/M while M = 0): it counts as outside the band.
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(time[i]) || (i > 0 && !(time[i] > time[i - 1]))) {
       r.message = fmt::format("point {}: t = {} (need finite, increasing times)", i, time[i]);
-      return r;
+      return false;
     }
   const auto tail = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(options.tail_fraction * static_cast<double>(n))));
   double sum = 0.0;
@@ -101,14 +103,14 @@ Relaxation relaxation_of(std::span<const double> time, std::span<const double> v
   if (!std::isfinite(r.saturated) || r.saturated == 0.0) {
     r.message = fmt::format("the saturated value (mean of the last {} points) is {}: no relaxation to measure",
                             tail, r.saturated);
-    return r;
+    return false;
   }
   const std::size_t entry = stays_within_from(value, r.saturated, options.band);
   if (entry >= n) {
     r.status = RelaxationStatus::never_settles;
     r.message = fmt::format("the last point is {:.3g} % from X_s: not within {} %",
                             100.0 * (value[n - 1] / r.saturated - 1.0), 100.0 * options.band);
-    return r;
+    return false;
   }
   r.entry_time = time[entry];
   const std::size_t w = stays_within_from(value, r.saturated, options.fit_band);
@@ -118,8 +120,19 @@ Relaxation relaxation_of(std::span<const double> time, std::span<const double> v
     r.status = RelaxationStatus::window_too_small;
     r.message = fmt::format("{} points within {} % of X_s to the end (need {})", r.window_points,
                             100.0 * options.fit_band, options.min_fit_points);
-    return r;
+    return false;
   }
+  return true;
+}
+
+}  // namespace
+
+Relaxation relaxation_of(std::span<const double> time, std::span<const double> value,
+                         const RelaxationOptions& options) {
+  throw_if_invalid(options, "RelaxationOptions");
+  Relaxation r;
+  if (!settle(time, value, options, r)) return r;
+  const std::size_t n = time.size(), w = n - static_cast<std::size_t>(r.window_points);
   std::vector<double> s(n - w), y(n - w);
   for (std::size_t i = w; i < n; ++i) {
     s[i - w] = time[i] - time[w];
@@ -149,6 +162,7 @@ PercentileInterval percentile_interval(std::vector<double> values, const Bootstr
   PercentileInterval p;
   p.lower = p.median = p.upper = nan;
   p.replicates = static_cast<int>(values.size());
+  p.fitted = p.replicates;
   std::erase_if(values, [](double v) { return !std::isfinite(v); });
   p.successful = static_cast<int>(values.size());
   if (p.successful < 2 || p.successful < options.min_success_fraction * p.replicates) {
@@ -190,27 +204,42 @@ EnsembleRelaxation relaxation_of_ensemble(std::span<const TransportSeries> sampl
     return e;
   }
   const auto replicates = static_cast<std::size_t>(bootstrap.replicates);
-  // Per replicate, per quantity (M, V, Q): entry time and rate; NaN where undefined.
-  std::vector<std::array<double, 6>> got(replicates);
+  // The entry times need no fit: all three from one pass over every replicate.
+  std::vector<std::array<double, 3>> entry(replicates);
   for_each_resample(samples, replicates, bootstrap.seed, bootstrap.threads,
                     [&](std::size_t rep, const TransportSeries& averaged) {
-                      const Three t = of(averaged);
+                      const std::vector<double> v = mean_velocity(averaged);
                       std::size_t k = 0;
-                      for (const Relaxation* r : {&t.m, &t.v, &t.q}) {
-                        got[rep][k++] = r->entry_time;
-                        got[rep][k++] = r->has_rate() ? r->rate.value : nan;
+                      for (const std::span<const double> x : {std::span<const double>(averaged.mass),
+                                                              std::span<const double>(v),
+                                                              std::span<const double>(averaged.flux)}) {
+                        Relaxation r;
+                        (void)settle(averaged.time, x, options, r);
+                        entry[rep][k++] = r.entry_time;
                       }
                     });
-  std::size_t k = 0;
+  // The rates, one pass each: a rate's fitting stops once its failures leave no interval
+  // possible (below u* = 1 m/s most rates' intervals end so, their failed fits running to
+  // max_iterations, and they were most of the analysis).
+  const double needed = std::max(2.0, bootstrap.min_success_fraction * bootstrap.replicates);
+  const auto rate_of = [&](int quantity) {
+    return resample_until_hopeless(samples, replicates, bootstrap.seed, bootstrap.threads, needed,
+                                   [&](const TransportSeries& averaged) {
+                                     const Relaxation r =
+                                         quantity == 0   ? relaxation_of(averaged.time, averaged.mass, options)
+                                         : quantity == 1 ? relaxation_of(averaged.time, mean_velocity(averaged), options)
+                                                         : relaxation_of(averaged.time, averaged.flux, options);
+                                     return r.has_rate() ? r.rate.value : nan;
+                                   });
+  };
+  int k = 0;
   for (auto* q : {&e.mass, &e.velocity, &e.flux}) {
-    std::vector<double> entry(replicates), rate(replicates);
-    for (std::size_t r = 0; r < replicates; ++r) {
-      entry[r] = got[r][k];
-      rate[r] = got[r][k + 1];
-    }
-    k += 2;
-    q->entry_time = percentile_interval(std::move(entry), bootstrap);
-    q->rate = percentile_interval(std::move(rate), bootstrap);
+    std::vector<double> times(replicates);
+    for (std::size_t r = 0; r < replicates; ++r) times[r] = entry[r][static_cast<std::size_t>(k)];
+    q->entry_time = percentile_interval(std::move(times), bootstrap);
+    ResampledValues rates = rate_of(k++);
+    q->rate = percentile_interval(std::move(rates.values), bootstrap);
+    q->rate.fitted = static_cast<int>(rates.fitted);
   }
   return e;
 }

@@ -67,6 +67,9 @@ struct PercentileInterval {
   BootstrapStatus status = BootstrapStatus::invalid_input;
   double lower = 0.0, median = 0.0, upper = 0.0;  ///< NaN unless ok [the number's unit]
   int replicates = 0, successful = 0;             ///< [-]
+  /// [-] replicates computed: all, except for a rate whose fitting stopped once its failures
+  /// left no interval possible (successful then counts among these)
+  int fitted = 0;
   [[nodiscard]] bool ok() const { return status == BootstrapStatus::ok; }
 };
 

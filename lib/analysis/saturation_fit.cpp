@@ -422,22 +422,27 @@ BootstrapInterval bootstrap_saturation_length(std::span<const TransportSeries> s
     b.message = e.what();
     return b;
   }
-  // Each replicate writes only its own slot; the reduction below runs in replicate order.
-  const auto replicates = static_cast<std::size_t>(options.replicates);
-  std::vector<double> length_of(replicates, nan);  // NaN: the replicate's fit failed
-  for_each_resample(samples, replicates, options.seed, options.threads,
-                    [&](std::size_t rep, const TransportSeries& averaged) {
-                      const SaturationFit f = fit_saturation(averaged, fit_options);
-                      if (f.ok()) length_of[rep] = f.saturation_length.value;
-                    });
-  for (double l : length_of)
-    if (!std::isnan(l)) b.lengths.push_back(l);
+  // No interval once the failures leave fewer possible successes than needed: the fitting
+  // stops there. Below the lowest u* that saturates most replicates' fits fail, many after
+  // running to max_iterations.
+  const double needed = std::max(2.0, options.min_success_fraction * options.replicates);
+  const ResampledValues got = resample_until_hopeless(
+      samples, static_cast<std::size_t>(options.replicates), options.seed, options.threads, needed,
+      [&](const TransportSeries& averaged) {
+        const SaturationFit f = fit_saturation(averaged, fit_options);
+        return f.ok() ? f.saturation_length.value : nan;
+      });
+  for (std::size_t r = 0; r < got.fitted; ++r)
+    if (!std::isnan(got.values[r])) b.lengths.push_back(got.values[r]);
   b.replicates = options.replicates;
+  b.fitted = static_cast<int>(got.fitted);
   b.successful = static_cast<int>(b.lengths.size());
-  if (b.successful < std::max(2.0, options.min_success_fraction * options.replicates)) {
+  if (b.successful < needed) {
     b.status = BootstrapStatus::too_many_failures;
-    b.message = fmt::format("{} of {} replicates gave a converged fit (need min_success_fraction = {})",
-                            b.successful, b.replicates, options.min_success_fraction);
+    b.message = fmt::format("{} of the first {} of {} replicates gave no converged fit: fewer than min_success_fraction = {} "
+                            "can converge{}",
+                            b.fitted - b.successful, b.fitted, b.replicates, options.min_success_fraction,
+                            b.fitted < b.replicates ? "; the others were not fitted" : "");
     return b;
   }
   std::sort(b.lengths.begin(), b.lengths.end());

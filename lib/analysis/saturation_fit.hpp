@@ -170,8 +170,11 @@ struct BootstrapInterval {
   double median = 0.0;  ///< [m]
   double standard_deviation = 0.0;  ///< spread of the replicates' L_s [m]
   double confidence_level = 0.95;   ///< [-]
-  int replicates = 0;               ///< [-] attempted
-  int successful = 0;               ///< [-] with a converged saturation fit
+  int replicates = 0;               ///< [-] asked for
+  /// [-] fitted: all of them, except with too_many_failures, where the fitting stopped at the
+  /// replicate whose failure left fewer possible successes than min_success_fraction needs
+  int fitted = 0;
+  int successful = 0;               ///< [-] of the fitted, with a converged saturation fit
   int samples = 0;                  ///< [-] per replicate (= input samples)
   std::vector<double> lengths;      ///< every converged replicate's L_s, sorted [m]
 

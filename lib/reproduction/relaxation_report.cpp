@@ -14,7 +14,8 @@ using nlohmann::json;
 bool is_value(const json& j) { return j.is_number() && std::isfinite(j.get<double>()); }
 
 json interval_json(const analysis::PercentileInterval& p) {
-  json j{{"status", analysis::to_string(p.status)}, {"successful", p.successful}, {"replicates", p.replicates}};
+  json j{{"status", analysis::to_string(p.status)}, {"successful", p.successful}, {"fitted", p.fitted},
+         {"replicates", p.replicates}};
   if (p.ok()) {
     j["low"] = p.lower;
     j["median"] = p.median;

@@ -85,3 +85,41 @@ TEST(BootstrapThreads, MoreThreadsThanReplicatesAndZeroThreads) {
   bo.threads = 0;
   EXPECT_THROW((void)bootstrap_saturation_length(samples, {}, bo), std::invalid_argument);
 }
+
+// A bootstrap stops fitting once its failures leave fewer possible successes than
+// min_success_fraction needs, and reports the same prefix of replicates for every thread
+// count: the one ending at the failure that decided it.
+TEST(BootstrapThreads, AHopelessBootstrapStopsAtTheDecidingFailureWhateverTheThreads) {
+  // Noise as large as the signal in half of the samples: a resampled average of mostly
+  // noisy samples has no window to fit, one of mostly clean samples does.
+  core::Rng rng(23);
+  std::vector<TransportSeries> samples;
+  for (int k = 0; k < 6; ++k) samples.push_back(make_sample(3.0, eq5, k % 2 == 0 ? 0.05 : 1.0, &rng, 0.05));
+  BootstrapOptions bo;
+  bo.replicates = 200;
+  bo.seed = 4;
+  bo.min_success_fraction = 0.9;  // no interval once 21 of the 200 have failed
+  bo.threads = 1;
+  const BootstrapInterval one = bootstrap_saturation_length(samples, {}, bo);
+  ASSERT_EQ(one.status, BootstrapStatus::too_many_failures) << one.message;
+  EXPECT_EQ(one.replicates, 200);
+  EXPECT_EQ(one.fitted - one.successful, 21) << one.message;
+  EXPECT_LT(one.fitted, one.replicates);
+  EXPECT_GT(one.successful, 0) << "a mixed prefix, or the test proves little: " << one.message;
+  for (int threads : {2, 3}) {
+    bo.threads = threads;
+    const BootstrapInterval b = bootstrap_saturation_length(samples, {}, bo);
+    EXPECT_EQ(b.status, one.status) << threads << " threads";
+    EXPECT_EQ(b.fitted, one.fitted) << threads << " threads";
+    EXPECT_EQ(b.successful, one.successful) << threads << " threads";
+    EXPECT_EQ(b.lengths, one.lengths) << threads << " threads";
+    EXPECT_EQ(b.message, one.message) << threads << " threads";
+  }
+  // Fitting all 200 (no early stop possible with min_success_fraction = 0) gives the same
+  // replicates over that prefix: stopping changes how many are fitted, not what they give.
+  bo.min_success_fraction = 0.0;
+  bo.threads = 2;
+  const BootstrapInterval all = bootstrap_saturation_length(samples, {}, bo);
+  EXPECT_EQ(all.fitted, 200);
+  EXPECT_GT(all.fitted - all.successful, 21);
+}

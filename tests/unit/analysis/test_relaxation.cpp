@@ -129,3 +129,36 @@ TEST(Relaxation, TheBootstrapIsTheSameBitsForOneAndThreeThreadsAndNeedsTwoSample
   EXPECT_EQ(single.mass.rate.status, analysis::BootstrapStatus::too_few_samples);
   EXPECT_TRUE(single.mass.curve.has_rate());
 }
+
+// A rate whose interval the failures make impossible stops being fitted there (the same
+// prefix of replicates for any thread count); the entry times, which need no fit, and the
+// other rates keep every replicate.
+TEST(Relaxation, AHopelessRateStopsAtItsDecidingFailureAndLeavesTheOthersWhole) {
+  core::Rng rng(29);
+  std::vector<TransportSeries> samples;
+  for (int k = 0; k < 8; ++k) {
+    TransportSeries s = sample(0.03, rng);
+    // M jumps to its plateau at once and then only scatters: nothing relaxes, and most
+    // resampled averages have no exponential to fit.
+    for (double& m : s.mass) m = kMs * (1.0 + 0.03 * core::standard_normal(rng));
+    samples.push_back(std::move(s));
+  }
+  analysis::BootstrapOptions b;
+  b.replicates = 120;
+  b.seed = 6;
+  const auto one = analysis::relaxation_of_ensemble(samples, {}, b);
+  ASSERT_EQ(one.mass.rate.status, analysis::BootstrapStatus::too_many_failures);
+  EXPECT_LT(one.mass.rate.fitted, b.replicates);
+  // 0.9 of 120 must converge: the 13th failure decides it.
+  EXPECT_EQ(one.mass.rate.fitted - one.mass.rate.successful, 13);
+  EXPECT_EQ(one.mass.entry_time.fitted, b.replicates);
+  EXPECT_EQ(one.flux.rate.fitted, b.replicates);
+  EXPECT_TRUE(one.flux.rate.ok());
+  b.threads = 3;
+  const auto three = analysis::relaxation_of_ensemble(samples, {}, b);
+  EXPECT_EQ(three.mass.rate.fitted, one.mass.rate.fitted);
+  EXPECT_EQ(three.mass.rate.successful, one.mass.rate.successful);
+  EXPECT_EQ(three.mass.entry_time.median, one.mass.entry_time.median);
+  EXPECT_EQ(three.flux.rate.lower, one.flux.rate.lower);
+  EXPECT_EQ(three.flux.rate.upper, one.flux.rate.upper);
+}
