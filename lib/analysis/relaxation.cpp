@@ -81,6 +81,14 @@ namespace {
 
 // relaxation_of up to the fit: X_s, the entry time and the rate's window. Returns false
 // where that already decides the outcome (r.status and r.message say why).
+// M (k = 0), V = ⟨Q⟩/⟨M⟩ (1, computed into `velocity` once) or Q (2) of an averaged ensemble.
+std::span<const double> quantity(const TransportSeries& a, int k, std::vector<double>& velocity) {
+  if (k == 0) return a.mass;
+  if (k == 2) return a.flux;
+  if (velocity.empty()) velocity = mean_velocity(a);
+  return velocity;
+}
+
 bool settle(std::span<const double> time, std::span<const double> value, const RelaxationOptions& options,
             Relaxation& r) {
   r.rate = {nan, nan, nan, nan};
@@ -165,7 +173,7 @@ PercentileInterval percentile_interval(std::vector<double> values, const Bootstr
   p.fitted = p.replicates;
   std::erase_if(values, [](double v) { return !std::isfinite(v); });
   p.successful = static_cast<int>(values.size());
-  if (p.successful < 2 || p.successful < options.min_success_fraction * p.replicates) {
+  if (p.successful < options.needed_successes(static_cast<std::size_t>(p.replicates))) {
     p.status = BootstrapStatus::too_many_failures;
     return p;
   }
@@ -208,27 +216,21 @@ EnsembleRelaxation relaxation_of_ensemble(std::span<const TransportSeries> sampl
   std::vector<std::array<double, 3>> entry(replicates);
   for_each_resample(samples, replicates, bootstrap.seed, bootstrap.threads,
                     [&](std::size_t rep, const TransportSeries& averaged) {
-                      const std::vector<double> v = mean_velocity(averaged);
-                      std::size_t k = 0;
-                      for (const std::span<const double> x : {std::span<const double>(averaged.mass),
-                                                              std::span<const double>(v),
-                                                              std::span<const double>(averaged.flux)}) {
+                      std::vector<double> v;
+                      for (int k = 0; k < 3; ++k) {
                         Relaxation r;
-                        (void)settle(averaged.time, x, options, r);
-                        entry[rep][k++] = r.entry_time;
+                        (void)settle(averaged.time, quantity(averaged, k, v), options, r);
+                        entry[rep][static_cast<std::size_t>(k)] = r.entry_time;
                       }
                     });
   // The rates, one pass each: a rate's fitting stops once its failures leave no interval
   // possible (below u* = 1 m/s most rates' intervals end so, their failed fits running to
   // max_iterations, and they were most of the analysis).
-  const double needed = std::max(2.0, bootstrap.min_success_fraction * bootstrap.replicates);
-  const auto rate_of = [&](int quantity) {
-    return resample_until_hopeless(samples, replicates, bootstrap.seed, bootstrap.threads, needed,
-                                   [&](const TransportSeries& averaged) {
-                                     const Relaxation r =
-                                         quantity == 0   ? relaxation_of(averaged.time, averaged.mass, options)
-                                         : quantity == 1 ? relaxation_of(averaged.time, mean_velocity(averaged), options)
-                                                         : relaxation_of(averaged.time, averaged.flux, options);
+  const auto rate_of = [&](int k) {
+    return resample_until_hopeless(samples, replicates, bootstrap.seed, bootstrap.threads,
+                                   bootstrap.needed_successes(replicates), [&](const TransportSeries& averaged) {
+                                     std::vector<double> v;
+                                     const Relaxation r = relaxation_of(averaged.time, quantity(averaged, k, v), options);
                                      return r.has_rate() ? r.rate.value : nan;
                                    });
   };

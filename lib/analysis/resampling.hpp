@@ -20,7 +20,7 @@ namespace saltation::analysis {
 /// If `stop` is given and returns true, no further replicate is started. Returns k: the
 /// replicates 0 .. k − 1 were all computed, and no other (k = replicates without a stop);
 /// which k depends on the threads' timing, so a caller that stops must reduce a prefix that
-/// does not (bootstrap_saturation_length).
+/// does not (resample_until_hopeless, below).
 std::size_t for_each_resample(std::span<const TransportSeries> samples, std::size_t replicates, std::uint64_t seed,
                               int threads, const std::function<void(std::size_t, const TransportSeries&)>& replicate,
                               const std::function<bool()>& stop = {});

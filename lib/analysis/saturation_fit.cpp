@@ -425,7 +425,7 @@ BootstrapInterval bootstrap_saturation_length(std::span<const TransportSeries> s
   // No interval once the failures leave fewer possible successes than needed: the fitting
   // stops there. Below the lowest u* that saturates most replicates' fits fail, many after
   // running to max_iterations.
-  const double needed = std::max(2.0, options.min_success_fraction * options.replicates);
+  const double needed = options.needed_successes(static_cast<std::size_t>(options.replicates));
   const ResampledValues got = resample_until_hopeless(
       samples, static_cast<std::size_t>(options.replicates), options.seed, options.threads, needed,
       [&](const TransportSeries& averaged) {

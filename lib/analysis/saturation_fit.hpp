@@ -9,6 +9,8 @@
 // gives a percentile interval from resampling whole samples: successive points of one curve
 // are correlated, so the fit's interval is optimistic (model.md §9: 5–10× too narrow in an
 // independent implementation).
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -156,6 +158,10 @@ struct BootstrapOptions {
   /// value: replicates have their own streams and are reduced in replicate order.
   int threads = 1;
 
+  /// [-] successes an interval over `of` replicates needs: max(2, min_success_fraction × of).
+  [[nodiscard]] double needed_successes(std::size_t of) const {
+    return std::max(2.0, min_success_fraction * static_cast<double>(of));
+  }
   [[nodiscard]] std::vector<std::string> validate() const;
 };
 
