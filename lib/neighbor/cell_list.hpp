@@ -122,11 +122,27 @@ void CellList::for_each_near_skipping(const Eigen::Vector3d& p, const core::Peri
       continue;
     }
     for (const int dy : dy_offsets_) {
-      const int cy = grid::wrap_cell(iy + dy, ny_);
-      for (const int dx : dx_offsets_) {
-        const int cx = grid::wrap_cell(ix + dx, nx_);
-        const auto c = static_cast<std::size_t>(cell_index(cx, cy, cz));
-        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) visit(sorted_[k]);
+      const auto row = static_cast<std::size_t>(cell_index(0, grid::wrap_cell(iy + dy, ny_), cz));
+      // The grains of cells [first, last) of this row, which are consecutive in sorted_.
+      const auto cells = [&](std::size_t first, std::size_t last) {
+        for (std::uint32_t k = cell_start_[row + first]; k < cell_start_[row + last]; ++k) visit(sorted_[k]);
+      };
+      const auto nx = static_cast<std::size_t>(nx_), x = static_cast<std::size_t>(ix);
+      // Cells ix - 1, ix, ix + 1 in that order, as one run where none wraps: most cells of
+      // a query are empty, and a loop per cell cost a mispredicted branch each (perf).
+      if (nx_ < 3) {
+        for (const int dx : dx_offsets_) {
+          const auto cx = static_cast<std::size_t>(grid::wrap_cell(ix + dx, nx_));
+          cells(cx, cx + 1);
+        }
+      } else if (x == 0) {
+        cells(nx - 1, nx);
+        cells(0, 2);
+      } else if (x == nx - 1) {
+        cells(nx - 2, nx);
+        cells(0, 1);
+      } else {
+        cells(x - 1, x + 2);
       }
     }
   }

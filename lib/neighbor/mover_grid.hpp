@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -56,16 +57,32 @@ void MoverGrid::for_each_pair(Visit&& visit) const {
   auto cell = [&](int cx, int cy, int cz) { return static_cast<std::size_t>((cz * ny_ + cy) * nx_ + cx); };
   if (nx_ >= 3 && ny_ >= 3) {
     // Half stencil (as CellList::find_pairs): the grains after i in its own cell's list and
-    // every grain of the 13 cells "after" it, so each pair of cells is visited once.
+    // every grain of the 13 cells "after" it, so each pair of cells is visited once. Almost
+    // all of those cells are empty air, and testing them one by one was half of the movers'
+    // queries at u* = 1.8 m/s (perf): the 13 occupancy bits are gathered first, unrolled and
+    // without branches, and only the occupied cells are walked, in stencil order (so the
+    // visits, and the pair order, are the same).
     for (std::size_t k = 0; k < binned_.size(); ++k) {
       const std::uint32_t i = binned_[k];
       const auto [ix, iy, iz] = coords_[k];
       for (std::uint32_t j = next_[i]; j != kNone; j = next_[j]) visit(std::min(i, j), std::max(i, j));
-      for (const auto& o : grid::kForwardStencil) {
-        const int cz = iz + o[2];
-        if (cz >= nz_) continue;  // open in z: no images
-        const std::size_t c = cell(grid::wrap_cell(ix + o[0], nx_), grid::wrap_cell(iy + o[1], ny_), cz);
-        if (!occupied(c)) continue;
+      const int xs[3] = {grid::wrap_cell(ix - 1, nx_), ix, grid::wrap_cell(ix + 1, nx_)};
+      const int ys[3] = {grid::wrap_cell(iy - 1, ny_), iy, grid::wrap_cell(iy + 1, ny_)};
+      // The layer above, where there is one (open in z: no images); else this layer again,
+      // its bits masked off.
+      const bool above = iz + 1 < nz_;
+      const int up = above ? iz + 1 : iz;
+      std::array<std::size_t, 13> cells{};
+      std::uint32_t mask = 0;
+#pragma GCC unroll 13
+      for (std::size_t s = 0; s < 13; ++s) {
+        const auto& o = grid::kForwardStencil[s];
+        const std::size_t c = cell(xs[o[0] + 1], ys[o[1] + 1], o[2] != 0 ? up : iz);
+        cells[s] = c;
+        mask |= (static_cast<std::uint32_t>(occupied(c)) & static_cast<std::uint32_t>(o[2] == 0 || above)) << s;
+      }
+      for (; mask != 0; mask &= mask - 1) {
+        const std::size_t c = cells[static_cast<std::size_t>(std::countr_zero(mask))];
         for (std::uint32_t j = head_[c]; j != kNone; j = next_[j]) visit(std::min(i, j), std::max(i, j));
       }
     }

@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <vector>
 
 #include "brute_force.hpp"
 #include "core/random.hpp"
 #include "neighbor/cell_list.hpp"
+#include "neighbor/grid_geometry.hpp"
 
 namespace {
 using saltation::core::ParticleState;
@@ -208,6 +211,43 @@ TEST(CellList, ForEachNearVisitsEveryGrainWithinACellAndNoneHighAbove) {
     }
     if (p.z() - top >= cell) {
       EXPECT_EQ(std::count(visits.begin(), visits.end(), 1), 0) << "z = " << p.z() / d << " d";
+    }
+  }
+}
+
+TEST(CellList, ForEachNearVisitsInTheOrderOfAPerCellWalk) {
+  // The movers' contacts enter the force loop in visit order, so the bits of a run depend
+  // on it. Reference: the layers below, at and above p's, rows dy = -1, 0, 1, cells
+  // dx = -1, 0, 1 (the distinct ones in a narrow box), each cell's grains by index.
+  namespace g = saltation::neighbor::grid;
+  for (const double cells_x : {1.5, 2.5, 3.5, 9.5}) {
+    const PeriodicBox box{.length_x = cells_x * 1.5 * d, .length_y = 4.5 * d, .height = 60 * d};
+    Rng rng(41);
+    const ParticleState s = random_grains(250, box, rng, 0.0, 8 * d);
+    CellList cells;
+    cells.build(s.position, box, 1.5 * d);
+    const auto shape = g::shape_for(box.length_x, box.length_y, box.height, 1.5 * d);
+    const int layers = cells.cell_counts()[2];
+    auto cell_of = [&](const Eigen::Vector3d& p) {
+      return std::array<int, 3>{
+          g::clamp_cell(PeriodicBox::wrap_1d(p.x(), box.length_x) * shape.nx / box.length_x, shape.nx),
+          g::clamp_cell(PeriodicBox::wrap_1d(p.y(), box.length_y) * shape.ny / box.length_y, shape.ny),
+          g::clamp_cell(p.z() * shape.nz / box.height, layers)};
+    };
+    for (int k = 0; k < 200; ++k) {
+      const Eigen::Vector3d p(uniform(rng, -box.length_x, 2 * box.length_x), uniform(rng, 0.0, box.length_y),
+                              uniform(rng, -d, 8 * d));
+      const auto c = cell_of(p);
+      std::vector<std::uint32_t> want, got;
+      for (int dz = -1; dz <= 1; ++dz)
+        for (const int dy : g::unique_offsets(shape.ny))
+          for (const int dx : g::unique_offsets(shape.nx)) {
+            const std::array<int, 3> n{g::wrap_cell(c[0] + dx, shape.nx), g::wrap_cell(c[1] + dy, shape.ny), c[2] + dz};
+            for (std::uint32_t j = 0; j < s.size(); ++j)
+              if (cell_of(s.position.col(j)) == n) want.push_back(j);
+          }
+      cells.for_each_near(p, box, [&](std::uint32_t j) { got.push_back(j); });
+      EXPECT_EQ(got, want) << cells_x << " cells across, point " << k;
     }
   }
 }
