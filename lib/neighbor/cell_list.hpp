@@ -129,7 +129,8 @@ void CellList::for_each_near_skipping(const Eigen::Vector3d& p, const core::Peri
       };
       const auto nx = static_cast<std::size_t>(nx_), x = static_cast<std::size_t>(ix);
       // Cells ix - 1, ix, ix + 1 in that order, as one run where none wraps: most cells of
-      // a query are empty, and a loop per cell cost a mispredicted branch each (perf).
+      // a query are empty, and setting up and testing a loop per cell was a large part of
+      // a query's cost (perf annotate at u* = 1.8 m/s).
       if (nx_ < 3) {
         for (const int dx : dx_offsets_) {
           const auto cx = static_cast<std::size_t>(grid::wrap_cell(ix + dx, nx_));
