@@ -96,7 +96,7 @@ app::BenchSetup make_setup(const BenchOptions& o) {
   bed.grains = o.grains;
   bed.skin = setup.skin;
   bed.max_settle_time = o.settle_time;
-  const double d_min = d * (1.0 - bed.sizes.truncation_sigmas * bed.sizes.relative_std);
+  const double d_min = d * (1.0 - bed.sizes.max_deviation());
   set_bench_law(setup, which, core::sphere_mass(d, bed.density), core::sphere_mass(d_min, bed.density));
   core::Rng rng(o.seed);
   integrate::SettledBed settled = integrate::rain_and_settle(setup.box, setup.law, setup.time_step, bed, rng);

@@ -158,6 +158,10 @@ const std::vector<Key>& keys() {
     t.push_back(real("grains", "mean_diameter", "d, mean grain diameter [m].", FIELD(grains.sizes.mean_diameter)));
     t.push_back(real("grains", "relative_std", "Standard deviation of the diameters over d [-].", FIELD(grains.sizes.relative_std)));
     t.push_back(real("grains", "truncation_sigmas", "Diameters are truncated at +- this many standard deviations [-].", FIELD(grains.sizes.truncation_sigmas)));
+    t.push_back(enumeration<core::SizeDistribution>("grains", "distribution",
+        "How \"(1 +- 0.1) d\" is read (model.md §1): \"normal\" (relative_std is sigma/d, truncated at truncation_sigmas) or \"uniform\" on [(1 - relative_std) d, (1 + relative_std) d].",
+        FIELD(grains.sizes.distribution),
+        {{"normal", core::SizeDistribution::normal}, {"uniform", core::SizeDistribution::uniform}}));
     t.push_back(real("grains", "density", "rho_p, grain density [kg/m^3].", FIELD(grains.density)));
     t.push_back(real("grains", "gravity", "g [m/s^2].", FIELD(grains.gravity)));
     // [geometry]

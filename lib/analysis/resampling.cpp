@@ -12,29 +12,31 @@
 
 namespace saltation::analysis {
 
+std::vector<std::size_t> resample_indices(std::uint64_t seed, std::size_t replicate, std::size_t n) {
+  core::Rng rng(core::derive_seed(seed, replicate));
+  std::vector<std::size_t> pick(n);
+  for (auto& k : pick) k = std::min(n - 1, static_cast<std::size_t>(core::uniform01(rng) * static_cast<double>(n)));
+  return pick;
+}
+
 std::size_t for_each_resample(std::span<const TransportSeries> samples, std::size_t replicates, std::uint64_t seed,
                               int threads, const std::function<void(std::size_t, const TransportSeries&)>& replicate,
                               const std::function<bool()>& stop) {
   if (replicates == 0 || samples.empty()) return 0;
-  const auto one = [&](std::size_t rep, std::vector<std::size_t>& pick) {
-    core::Rng rng(core::derive_seed(seed, rep));
-    for (auto& k : pick)
-      k = std::min(samples.size() - 1,
-                   static_cast<std::size_t>(core::uniform01(rng) * static_cast<double>(samples.size())));
-    replicate(rep, average_samples(samples, pick));
+  const auto one = [&](std::size_t rep) {
+    replicate(rep, average_samples(samples, resample_indices(seed, rep, samples.size())));
   };
   const auto workers = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), replicates);
   std::atomic<std::size_t> next{0};
   std::vector<std::exception_ptr> errors(workers);
   const auto worker = [&](std::size_t t) {
     try {
-      std::vector<std::size_t> pick(samples.size());
       // A replicate is taken (next++) only after the stop was asked, so every one taken is
       // computed: those below the final `next` are exactly the computed ones.
       while (!(stop && stop())) {
         const std::size_t rep = next++;
         if (rep >= replicates) break;
-        one(rep, pick);
+        one(rep);
       }
     } catch (...) {
       errors[t] = std::current_exception();

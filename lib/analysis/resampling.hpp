@@ -25,6 +25,12 @@ std::size_t for_each_resample(std::span<const TransportSeries> samples, std::siz
                               int threads, const std::function<void(std::size_t, const TransportSeries&)>& replicate,
                               const std::function<bool()>& stop = {});
 
+/// The sample indices replicate `replicate` of every bootstrap above draws from n samples
+/// (n uniform draws from core::Rng(core::derive_seed(seed, replicate))). Two ensembles of
+/// the same size resampled with the same seed pick the same samples in every replicate: when
+/// sample k of both is the same launch, the replicates' differences are a paired bootstrap.
+[[nodiscard]] std::vector<std::size_t> resample_indices(std::uint64_t seed, std::size_t replicate, std::size_t n);
+
 /// One number per replicate (NaN: undefined there, a failure) from a bootstrap that needs
 /// at least `needed` successes of `replicates`: `values` holds value(averaged) for the
 /// replicates 0 .. fitted − 1 and NaN after. Fitting stops once the failures leave fewer

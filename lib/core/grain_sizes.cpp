@@ -5,6 +5,8 @@
 namespace saltation::core {
 
 double sample_diameter(const GrainSizeParams& params, Rng& rng) {
+  if (params.distribution == SizeDistribution::uniform)
+    return params.mean_diameter * (1.0 + params.relative_std * (2.0 * uniform01(rng) - 1.0));
   for (;;) {
     const double z = standard_normal(rng);
     if (std::abs(z) <= params.truncation_sigmas)

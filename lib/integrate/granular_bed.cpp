@@ -15,7 +15,7 @@ namespace saltation::integrate {
 SettledBed rain_and_settle(const core::PeriodicBox& box, const contact::ContactLaw& law,
                            double time_step, const BedParams& params, core::Rng& rng) {
   const double d = params.sizes.mean_diameter;
-  const double d_max = d * (1.0 + params.sizes.truncation_sigmas * params.sizes.relative_std);
+  const double d_max = d * (1.0 + params.sizes.max_deviation());
   // Lattice spacing > the largest diameter: no two grains overlap at the start.
   const double a = 1.05 * d_max;
   const auto nx = static_cast<std::size_t>(std::floor(box.length_x / a));

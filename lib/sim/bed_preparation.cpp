@@ -33,8 +33,7 @@ PreparedBed prepare_bed(const SimulationConfig& config, const SettleProgress& pr
   core::Rng rng(core::derive_seed(config.run.seed, kBedStream));
   const auto diameters = core::sample_diameters(
       config.grains.sizes, static_cast<std::size_t>(geometry.bed_grains), rng);
-  const double r_max = 0.5 * d * (1.0 + config.grains.sizes.truncation_sigmas *
-                                             config.grains.sizes.relative_std);
+  const double r_max = 0.5 * d * (1.0 + config.grains.sizes.max_deviation());
   core::ParticleState state;
   place_without_overlap(state, box, diameters, config.grains.density, r_max,
                         config.bed_preparation.rain_height_diameters * d, rng);

@@ -193,7 +193,7 @@ std::vector<std::string> validate(const SimulationConfig& c) {
   // are derived from are valid, so that one mistake is not reported three times.
   if (errors.empty()) {
     const core::PeriodicBox box = make_box(c);
-    const double d_max = s.mean_diameter * (1.0 + s.truncation_sigmas * s.relative_std);
+    const double d_max = s.mean_diameter * (1.0 + s.max_deviation());
     const double cell = d_max + 0.2 * s.mean_diameter;  // contact distance + neighbour skin
     if (box.length_x < 2.0 * cell || box.length_y < 2.0 * cell)
       errors.push_back(fmt::format("the box ({:.3g} m x {:.3g} m) must be at least two neighbour "
@@ -223,7 +223,7 @@ std::vector<std::string> validate(const SimulationConfig& c) {
       errors.push_back(fmt::format("wind.update_interval = {} s is shorter than the time step {:.3g} s "
                                    "(use 0 for every step)", c.wind.update_interval, dt));
     if (c.contact.damping_scheme == contact::DampingScheme::Constant && c.contact.constant_damping > 0.0) {
-      const double d_min = s.mean_diameter * (1.0 - s.truncation_sigmas * s.relative_std);
+      const double d_min = s.mean_diameter * (1.0 - s.max_deviation());
       const double per_step = c.contact.constant_damping * dt / core::sphere_mass(d_min, c.grains.density);
       if (per_step > kMaxDampingPerStep)
         errors.push_back(fmt::format("contact.constant_damping = {} kg/s damps the lightest grain by "

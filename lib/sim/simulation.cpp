@@ -22,7 +22,7 @@ core::PeriodicBox make_box(const SimulationConfig& config) {
 
 double time_step_of(const SimulationConfig& config) {
   const auto& s = config.grains.sizes;
-  const double d_min = s.mean_diameter * (1.0 - s.truncation_sigmas * s.relative_std);
+  const double d_min = s.mean_diameter * (1.0 - s.max_deviation());
   const double m_min = core::sphere_mass(d_min, config.grains.density);
   return integrate::time_step_for(config.contact, m_min, config.time.steps_per_collision);
 }

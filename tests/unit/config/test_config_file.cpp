@@ -69,6 +69,7 @@ fixed_layer_height_diameters = 1.5
 mean_diameter = 250e-6
 relative_std = 0.05
 truncation_sigmas = 2.5
+distribution = "uniform"
 density = 2500.0
 gravity = 9.7
 [geometry]
@@ -162,6 +163,7 @@ TEST(ConfigFile, EveryKeySetToANonDefaultValueIsReadBack) {
   EXPECT_EQ(c.grains.sizes.mean_diameter, 250e-6);
   EXPECT_EQ(c.grains.sizes.relative_std, 0.05);
   EXPECT_EQ(c.grains.sizes.truncation_sigmas, 2.5);
+  EXPECT_EQ(c.grains.sizes.distribution, core::SizeDistribution::uniform);
   EXPECT_EQ(c.grains.density, 2500.0);
   EXPECT_EQ(c.grains.gravity, 9.7);
   EXPECT_EQ(c.geometry.preset, sim::GeometryPreset::Custom);

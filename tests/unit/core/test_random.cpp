@@ -66,3 +66,27 @@ TEST(GrainSizes, TruncatedNormalStaysInRangeWithExpectedSpread) {
   EXPECT_NEAR(mean, p.mean_diameter, 5.0 * expected_sd / std::sqrt(n));
   EXPECT_NEAR(sd, expected_sd, 0.01 * expected_sd);
 }
+
+TEST(GrainSizes, UniformReadingFillsTheBoundsOfOnePlusMinusATenth) {
+  GrainSizeParams p;  // "(1 +- 0.1) d" read as the bounds of a uniform distribution
+  p.distribution = SizeDistribution::uniform;
+  Rng rng(9);
+  const auto d = sample_diameters(p, 100000, rng);
+  double s1 = 0, s2 = 0, lo = 1e9, hi = 0;
+  for (double x : d) {
+    s1 += x, s2 += x * x;
+    lo = std::min(lo, x), hi = std::max(hi, x);
+  }
+  const double n = static_cast<double>(d.size());
+  const double mean = s1 / n, sd = std::sqrt(s2 / n - mean * mean);
+  const double expected_sd = p.relative_std * p.mean_diameter / std::sqrt(3.0);  // half-width/sqrt(3)
+  EXPECT_GE(lo, 0.9 * p.mean_diameter);
+  EXPECT_LE(hi, 1.1 * p.mean_diameter);
+  EXPECT_LT(lo, 0.9001 * p.mean_diameter);  // the bounds are reached, not a narrower range
+  EXPECT_GT(hi, 1.0999 * p.mean_diameter);
+  EXPECT_NEAR(mean, p.mean_diameter, 5.0 * expected_sd / std::sqrt(n));
+  EXPECT_NEAR(sd, expected_sd, 0.01 * expected_sd);
+  EXPECT_DOUBLE_EQ(p.max_deviation(), 0.1);
+  p.distribution = SizeDistribution::normal;
+  EXPECT_DOUBLE_EQ(p.max_deviation(), 0.3);  // 3 sigma of 10 %
+}

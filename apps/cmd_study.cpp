@@ -1,0 +1,151 @@
+// `saltation study STUDY.toml`: a sensitivity study (issue 27): every variation of a base
+// configuration at every u*, paired with the base sample by sample, and what each moves.
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "app_support.hpp"
+#include "command_registry.hpp"
+#include "ensemble/parallel_session.hpp"
+#include "ensemble/rank_threads.hpp"
+#include "study/study_analysis.hpp"
+#include "study/study_record.hpp"
+#include "study/study_run.hpp"
+#include "study_file.hpp"
+
+namespace {
+using namespace saltation;
+
+struct StudyArgs {
+  std::string file;
+  std::string out;  // default: results/study-<name>
+  int threads = 0;
+  std::vector<std::string> only;
+  int replicates = 1000;
+  bool analysis_only = false;
+  bool no_plots = false;
+  bool json = false;
+};
+
+void run_plots(const std::filesystem::path& folder) {
+  const std::string script = std::string(SALTATION_SOURCE_DIR) + "/scripts/plot_study.py";
+  // Debian's interpreter: it has matplotlib from Debian's packages.
+  const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}'", script, folder.string());
+  if (std::system(cmd.c_str()) != 0)
+    throw std::runtime_error(fmt::format("plotting failed: {} (is python3-matplotlib installed? bash ci/install-deps.sh)", cmd));
+}
+
+void study_command(const StudyArgs& args) {
+  const study::StudySpec spec = app::load_study(args.file);  // every problem, before anything is written
+  for (const auto& name : args.only)
+    if (std::none_of(spec.variations.begin(), spec.variations.end(), [&](const auto& v) { return v.name == name; }))
+      throw std::invalid_argument(fmt::format("--only {}: no such variation in {}", name, args.file));
+  ensemble::Communicator& comm = ensemble::world();
+  const int threads = args.threads > 0 || comm.size() == 1 ? app::worker_threads(args.threads)
+                                                            : ensemble::default_rank_threads(comm);
+  const std::filesystem::path folder = args.out.empty() ? std::filesystem::path("results") / ("study-" + spec.name)
+                                                        : std::filesystem::path(args.out);
+  if (comm.rank() == 0) {
+    if (args.analysis_only) {
+      const auto found = study::read_record(folder);
+      if (found.is_null())
+        throw std::runtime_error(fmt::format("--analysis-only: {} holds no study (no {})", folder.string(),
+                                             study::record_file(folder).filename().string()));
+      if (const auto conflict = study::record_conflict(found, spec); !conflict.empty())
+        throw std::runtime_error(fmt::format("--analysis-only: {} holds another study's results:\n{}", folder.string(), conflict));
+    } else {
+      study::claim_folder(folder, spec);
+      std::ofstream(folder / "study.toml") << spec.source_text;
+    }
+  }
+  if (!args.analysis_only) {
+    comm.barrier();
+    app::ProgressPrinter progress("study");
+    study::StudyRunOptions options;
+    options.threads = threads;
+    options.only = args.only;
+    options.stop_requested = &app::install_stop_handlers();
+    options.provenance_of = [](const sim::SimulationConfig& c) { return app::make_provenance(c); };
+    options.bed_progress = [&](const std::string& v, double t, double ke) {
+      progress.update(0.0, fmt::format("{}: bed, t = {:.3f} s, KE/(N m g d) = {:.2e}", v, t, ke));
+    };
+    options.jobs_progress = [&](const std::string& v, const ensemble::JobsProgress& p) {
+      progress.update(p.fraction, fmt::format("{}: {}/{} samples done, {:.0f} steps/s", v, p.finished, p.total,
+                                              p.steps_per_second));
+    };
+    options.variation_done = [&](const std::string& v, std::size_t run, std::size_t found) {
+      progress.finish(fmt::format("{}: {} samples run, {} found finished", v, run, found));
+    };
+    const auto r = study::run_study(spec, folder, options, comm);
+    if (!r.errors.empty()) {
+      std::string msg = fmt::format("{} sample(s) failed:", r.errors.size());
+      for (const auto& e : r.errors) msg += "\n  - " + e;
+      throw ensemble::CollectiveError(msg);
+    }
+    if (r.interrupted) {
+      if (comm.rank() == 0) fmt::print(stderr, "study: interrupted: finished samples are kept; run the same command again to continue\n");
+      throw CLI::RuntimeError(130);
+    }
+    if (r.finished_variations.size() < spec.variations.size()) {
+      if (comm.rank() == 0)
+        fmt::print("study: {} of {} variations finished ({}); the analysis runs once all are\n",
+                   r.finished_variations.size(), spec.variations.size(), fmt::join(r.finished_variations, ", "));
+      return;
+    }
+  }
+  if (comm.rank() != 0) return;
+  const sim::SimulationConfig& base = spec.variations.front().configs.front();
+  study::StudyAnalysisInputs inputs;
+  inputs.folder = folder;
+  inputs.air_density = base.wind.drag.fluid_density;
+  inputs.gravity = base.grains.gravity;
+  inputs.bootstrap_seed = base.run.seed;
+  inputs.replicates = args.replicates;
+  inputs.threads = threads;
+  app::ProgressPrinter progress("analysis");
+  inputs.progress = [&](std::size_t done, std::size_t total, const std::string& what) {
+    progress.update(static_cast<double>(done) / static_cast<double>(total), fmt::format("{}/{}: {}", done, total, what));
+  };
+  nlohmann::json out = study::analyse_study(spec, inputs);
+  progress.finish(fmt::format("{} rows", out["rows"].size()));
+  out["run_info"] = {{"command", app::make_provenance(base).command_line}, {"git_commit", app::git_commit()},
+                     {"finished", sim::utc_now()}, {"threads", threads}};
+  {
+    std::ofstream f(folder / "study.json");
+    f << out.dump(2) << "\n";
+  }
+  study::write_study_csv(folder / "study.csv", out);
+  study::write_study_markdown(folder / "study.md", out);
+  if (!args.no_plots) run_plots(folder);
+  if (args.json) {
+    fmt::print("{}\n", out.dump(2));
+  } else {
+    std::ifstream md(folder / "study.md");
+    std::string line;
+    while (std::getline(md, line)) fmt::print("{}\n", line);
+  }
+}
+
+void register_study(CLI::App& parent) {
+  auto* cmd = parent.add_subcommand("study", "Run a sensitivity study: variations of a base configuration, paired "
+                                             "with it sample by sample (docs/study-file.md)");
+  auto args = std::make_shared<StudyArgs>();
+  cmd->add_option("file", args->file, "The study file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--out", args->out, "Results folder (default: results/study-<name>)");
+  cmd->add_option("--threads", args->threads, "Worker threads (per rank under mpirun); results do not depend on it");
+  cmd->add_option("--only", args->only, "Run only these variations now (a study in pieces); the analysis waits for all")
+      ->delimiter(',');
+  cmd->add_option("--replicates", args->replicates, "Bootstrap replicates of every interval")
+      ->capture_default_str()
+      ->check(CLI::Range(100, 100000));
+  cmd->add_flag("--analysis-only", args->analysis_only, "Skip the runs: analyse the folder's ensemble files");
+  cmd->add_flag("--no-plots", args->no_plots, "Do not draw the tornado figures");
+  cmd->add_flag("--json", args->json, "Print study.json instead of the tables");
+  cmd->callback([args] { study_command(*args); });
+}
+const saltation::app::CommandRegistration reg{"study", register_study};
+}  // namespace

@@ -1,0 +1,388 @@
+#include "study/study_analysis.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+#include "analysis/plateau.hpp"
+#include "analysis/relaxation.hpp"
+#include "analysis/resampling.hpp"
+#include "analysis/saturation_fit.hpp"
+#include "analysis/sweep_fits.hpp"
+#include "analysis/transport_sustained.hpp"
+#include "ensemble/sweep.hpp"
+#include "reproduction/counting_selections.hpp"
+#include "sim/run_files.hpp"
+#include "study/study_run.hpp"
+
+namespace saltation::study {
+namespace {
+
+using nlohmann::json;
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+// The two meanings of "above the bed" the study reports (issue 27).
+const std::array<std::string, 2> kSelections{"transport_base", "solid_fraction"};
+
+// The per-(u*, selection) headline quantities, in the order of Headline's array.
+struct QuantityInfo {
+  const char* key;
+  const char* unit;
+  const char* label;
+};
+constexpr std::array<QuantityInfo, 11> kQuantities{{
+    {"Q_s", "kg/(m s)", "saturated flux Q_s"},
+    {"M_s", "kg/m^2", "saturated mass M_s"},
+    {"V_s", "m/s", "saturated velocity V_s"},
+    {"L_s", "m", "saturation length L_s"},
+    {"L_s_over_V2g", "-", "L_s/(V_s^2/g)"},
+    {"t10_M", "s", "t_10 of M"},
+    {"t10_V", "s", "t_10 of V"},
+    {"t10_M_minus_V", "s", "t_10(M) - t_10(V) (> 0: M settles later)"},
+    {"rate_M", "1/s", "relaxation rate of M"},
+    {"rate_V", "1/s", "relaxation rate of V"},
+    {"rate_M_over_V", "-", "rate of M / rate of V (< 1: M relaxes slower)"},
+}};
+using Headline = std::array<double, kQuantities.size()>;
+
+// What the full ensemble's fits decided, which every replicate follows (as the bootstraps of
+// fits.json do): the side L_s is fitted from, and whether there is an L_s or a rate at all
+// (a replicate of an ensemble without one would only spend time failing).
+struct FitPlan {
+  bool saturation = false;
+  analysis::Approach approach = analysis::Approach::from_below;
+  bool mass_rate = false, velocity_rate = false;
+};
+
+double late_mean(const std::vector<double>& v) {
+  const std::size_t n = v.size();
+  const auto tail = std::min(n, static_cast<std::size_t>(std::ceil(analysis::PlateauOptions{}.tail_fraction * static_cast<double>(n))));
+  double s = 0.0;
+  for (std::size_t k = n - tail; k < n; ++k) s += v[k];
+  return tail > 0 ? s / static_cast<double>(tail) : nan;
+}
+
+Headline headline(const analysis::TransportSeries& avg, const FitPlan& plan, double gravity, FitPlan* decided) {
+  Headline h;
+  h.fill(nan);
+  h[0] = late_mean(avg.flux);
+  h[1] = late_mean(avg.mass);
+  h[2] = h[1] > 0 ? h[0] / h[1] : nan;
+  analysis::SaturationFitOptions fit_options;
+  if (decided || plan.saturation) {
+    if (!decided) fit_options.approach = plan.approach;
+    const auto fit = analysis::fit_saturation(avg, fit_options);
+    if (decided) {
+      decided->saturation = fit.ok();
+      decided->approach = fit.from_above ? analysis::Approach::from_above : analysis::Approach::from_below;
+    }
+    if (fit.ok()) {
+      h[3] = fit.saturation_length.value;
+      h[4] = h[3] * gravity / (h[2] * h[2]);
+    }
+  }
+  const auto v = analysis::mean_velocity(avg);
+  // Where the ensemble has no rate, a replicate's t_10 is all that is wanted: a window no
+  // series can fill skips the fit (relaxation_of then stops after the entry time).
+  analysis::RelaxationOptions no_fit;
+  no_fit.min_fit_points = std::numeric_limits<int>::max();
+  const auto m = analysis::relaxation_of(avg.time, avg.mass, decided || plan.mass_rate ? analysis::RelaxationOptions{} : no_fit);
+  const auto w = analysis::relaxation_of(avg.time, v, decided || plan.velocity_rate ? analysis::RelaxationOptions{} : no_fit);
+  h[5] = m.entry_time;
+  h[6] = w.entry_time;
+  h[7] = h[5] - h[6];
+  if (decided) decided->mass_rate = m.has_rate(), decided->velocity_rate = w.has_rate();
+  if (m.has_rate()) h[8] = m.rate.value;
+  if (w.has_rate()) h[9] = w.rate.value;
+  h[10] = h[8] / h[9];
+  return h;
+}
+
+// One (variation, u*, selection): the full ensemble's headline and every replicate's.
+struct Point {
+  Headline value;
+  std::vector<Headline> replicates;
+  double flux_se = nan, mass_se = nan;  // for the threshold laws' weights
+  int samples = 0;
+};
+
+// One (variation, u*): both selections, the transport base's height, the verdicts.
+struct ShearPoint {
+  std::array<Point, kSelections.size()> selection;
+  double base_height = nan, base_low = nan, base_high = nan;  // [d]
+  std::vector<double> sustained;                              // 1/0 per sample
+};
+
+std::uint64_t point_seed(std::uint64_t seed, std::size_t shear_index, std::size_t selection) {
+  return seed + 1000 * shear_index + selection;  // the same for every variation: pairing
+}
+
+Point analyse_selection(const std::vector<analysis::TransportSeries>& samples, const StudyAnalysisInputs& in,
+                        std::uint64_t seed) {
+  Point p;
+  p.samples = static_cast<int>(samples.size());
+  FitPlan plan;
+  p.value = headline(analysis::average_samples(samples), plan, in.gravity, &plan);
+  const auto plateau = analysis::estimate_plateau(samples);
+  p.flux_se = plateau.flux.standard_error;
+  p.mass_se = plateau.mass.standard_error;
+  p.replicates.resize(static_cast<std::size_t>(in.replicates));
+  (void)analysis::for_each_resample(samples, p.replicates.size(), seed, in.threads,
+                                    [&](std::size_t r, const analysis::TransportSeries& avg) {
+                                      p.replicates[r] = headline(avg, plan, in.gravity, nullptr);
+                                    });
+  return p;
+}
+
+std::vector<double> sustained_of(const std::filesystem::path& ensemble_file) {
+  const auto file = sustained_file(ensemble_file);
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(fmt::format("{}: missing (the study writes it beside each ensemble file)", file.string()));
+  const json j = json::parse(in);
+  std::vector<double> out;
+  for (const auto& s : j.at("samples")) out.push_back(s.at("sustained").get<bool>() ? 1.0 : 0.0);
+  return out;
+}
+
+ShearPoint analyse_shear_point(const std::filesystem::path& ensemble_file, std::size_t shear_index,
+                               const StudyAnalysisInputs& in) {
+  if (!std::filesystem::exists(ensemble_file))
+    throw std::runtime_error(fmt::format("{}: missing: run the study to the end first (saltation study without "
+                                         "--analysis-only, or with --only for the variations left)",
+                                         ensemble_file.string()));
+  ShearPoint sp;
+  const auto base = reproduction::transport_base_samples(ensemble_file, 0.5, in.gravity,
+                                                         analysis::PlateauOptions{}.tail_fraction, in.replicates,
+                                                         point_seed(in.bootstrap_seed, shear_index, 7));
+  sp.base_height = base.estimate.base.height;
+  sp.base_low = base.estimate.low;
+  sp.base_high = base.estimate.high;
+  sp.selection[0] = analyse_selection(base.samples, in, point_seed(in.bootstrap_seed, shear_index, 0));
+  sp.selection[1] = analyse_selection(reproduction::read_samples(ensemble_file, kSelections[1]), in,
+                                      point_seed(in.bootstrap_seed, shear_index, 1));
+  sp.sustained = sustained_of(ensemble_file);
+  return sp;
+}
+
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return analysis::sorted_quantile(v, q);
+}
+
+json row(const std::string& variation, const std::string& selection, const std::string& quantity, const char* unit,
+         double shear_velocity, double value, double base_value, const PairedInterval& interval, bool is_base) {
+  const double diff = value - base_value;
+  return json{{"variation", variation},
+              {"selection", selection},
+              {"quantity", quantity},
+              {"unit", unit},
+              {"shear_velocity", number(shear_velocity)},
+              {"value", number(value)},
+              {"base_value", number(base_value)},
+              {"difference", number(is_base ? 0.0 : diff)},
+              {"relative_difference", number(is_base ? 0.0 : diff / std::abs(base_value))},
+              {"low", number(interval.low)},
+              {"high", number(interval.high)},
+              {"successes", interval.successes},
+              {"verdict", is_base ? "base" : verdict(interval)}};
+}
+
+// The base's own interval: percentiles of its replicates.
+PairedInterval own_interval(const std::vector<double>& reps, double level) {
+  return paired_interval(reps, std::vector<double>(reps.size(), 0.0), level);
+}
+
+std::vector<double> column(const std::vector<Headline>& reps, std::size_t q) {
+  std::vector<double> out;
+  out.reserve(reps.size());
+  for (const auto& h : reps) out.push_back(h[q]);
+  return out;
+}
+
+// u_t from one law on points (u*, value, se); NaN when the fit fails.
+struct ThresholdLaw {
+  const char* key;
+  bool uses_mass;
+};
+constexpr std::array<ThresholdLaw, 3> kLaws{{{"u_t_flux_quadratic", false}, {"u_t_mass_friction", true},
+                                            {"u_t_flux_cubic", false}}};
+
+double fit_threshold(std::size_t law, const std::vector<double>& u, const std::vector<double>& y,
+                     const std::vector<double>& se, double air_density, double gravity) {
+  analysis::LineFit f;
+  if (law == 0) f = analysis::fit_flux_threshold(u, y, se);
+  else if (law == 1) f = analysis::fit_mass_friction(u, y, se, air_density, gravity);
+  else f = analysis::fit_flux_threshold_cubic(u, y, se);
+  return f.ok() ? f.parameter(1).value : nan;
+}
+
+}  // namespace
+
+PairedInterval paired_interval(const std::vector<double>& variant, const std::vector<double>& base,
+                               double confidence_level, double min_success_fraction) {
+  if (variant.size() != base.size())
+    throw std::invalid_argument(fmt::format("paired_interval: {} against {} replicates", variant.size(), base.size()));
+  std::vector<double> d;
+  for (std::size_t r = 0; r < variant.size(); ++r)
+    if (std::isfinite(variant[r]) && std::isfinite(base[r])) d.push_back(variant[r] - base[r]);
+  PairedInterval out;
+  out.successes = static_cast<int>(d.size());
+  const double needed = std::max(2.0, min_success_fraction * static_cast<double>(variant.size()));
+  if (static_cast<double>(d.size()) < needed) {
+    out.low = out.high = nan;
+    return out;
+  }
+  const double tail = 0.5 * (1.0 - confidence_level);
+  out.low = percentile(d, tail);
+  out.high = percentile(d, 1.0 - tail);
+  return out;
+}
+
+const char* verdict(const PairedInterval& interval) {
+  if (!interval.ok()) return "no interval";
+  return interval.low > 0.0 || interval.high < 0.0 ? "moves" : "within noise";
+}
+
+json analyse_study(const StudySpec& spec, const StudyAnalysisInputs& in) {
+  require_valid(spec);
+  const std::size_t nv = spec.variations.size(), nu = spec.shear_velocities.size();
+  // data[v][i]
+  std::vector<std::vector<ShearPoint>> data(nv);
+  std::size_t done = 0;
+  for (std::size_t v = 0; v < nv; ++v) {
+    const auto plan = variation_plan(spec, in.folder, v);
+    for (std::size_t i = 0; i < nu; ++i) {
+      data[v].push_back(analyse_shear_point(ensemble::ensemble_file(plan, plan.points[i]), i, in));
+      if (in.progress) in.progress(++done, nv * nu, fmt::format("{} at {}", spec.variations[v].name, plan.points[i].label));
+    }
+  }
+  const double level = in.confidence_level;
+  json rows = json::array();
+  json variations = json::array();
+  const sim::PreparedBed base_bed = sim::load_bed(variation_folder(in.folder, kBaseVariation) / "bed.h5");
+  for (std::size_t v = 0; v < nv; ++v) {
+    const auto& var = spec.variations[v];
+    const bool is_base = v == 0;
+    const sim::PreparedBed bed = sim::load_bed(variation_folder(in.folder, var.name) / "bed.h5");
+    const bool same_bed = bed.state.size() == base_bed.state.size() && bed.state.position == base_bed.state.position;
+    variations.push_back({{"name", var.name}, {"reason", var.reason}, {"overrides", var.overrides},
+                          {"bed_identical_to_base", same_bed}, {"bed_grains", bed.state.size()},
+                          {"bed_height_m", bed.bed_height}});
+    for (std::size_t i = 0; i < nu; ++i) {
+      const double u = spec.shear_velocities[i];
+      const auto& here = data[v][i];
+      const auto& ref = data[0][i];
+      for (std::size_t s = 0; s < kSelections.size(); ++s)
+        for (std::size_t q = 0; q < kQuantities.size(); ++q) {
+          const auto reps = column(here.selection[s].replicates, q);
+          const auto interval = is_base ? own_interval(reps, level)
+                                        : paired_interval(reps, column(ref.selection[s].replicates, q), level);
+          rows.push_back(row(var.name, kSelections[s], kQuantities[q].key, kQuantities[q].unit, u,
+                             here.selection[s].value[q], ref.selection[s].value[q], interval, is_base));
+        }
+      // Sustained fraction: paired over the same replicate indices as the series.
+      {
+        const auto fraction = [](const std::vector<double>& x, const std::vector<std::size_t>& pick) {
+          double n = 0.0;
+          for (const auto k : pick) n += x.at(k);
+          return n / static_cast<double>(pick.size());
+        };
+        std::vector<std::size_t> all(here.sustained.size());
+        for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+        std::vector<double> ra, rb;
+        for (int r = 0; r < in.replicates; ++r) {
+          const auto pick = analysis::resample_indices(point_seed(in.bootstrap_seed, i, 0), static_cast<std::size_t>(r),
+                                                       here.sustained.size());
+          ra.push_back(fraction(here.sustained, pick));
+          rb.push_back(fraction(ref.sustained, pick));
+        }
+        const auto interval = is_base ? own_interval(ra, level) : paired_interval(ra, rb, level);
+        rows.push_back(row(var.name, "", "sustained_fraction", "-", u, fraction(here.sustained, all),
+                           fraction(ref.sustained, all), interval, is_base));
+      }
+      // The transport base's height: its own bootstrap, so the difference is unpaired (the two
+      // half-widths in quadrature).
+      {
+        PairedInterval interval;
+        interval.successes = in.replicates;
+        if (is_base) {
+          interval.low = here.base_low, interval.high = here.base_high;
+        } else {
+          const double d = here.base_height - ref.base_height;
+          const double half = std::hypot(0.5 * (here.base_high - here.base_low), 0.5 * (ref.base_high - ref.base_low));
+          interval.low = d - half, interval.high = d + half;
+        }
+        rows.push_back(row(var.name, "transport_base", "base_height", "d", u, here.base_height, ref.base_height,
+                           interval, is_base));
+      }
+    }
+    // u_t under the three laws, per selection, on the u* from the lowest at which every sample
+    // of this variation sustains transport up to threshold_fit_max_shear_velocity.
+    std::vector<analysis::SustainCount> counts;
+    for (std::size_t i = 0; i < nu; ++i) {
+      int sus = 0;
+      for (double x : data[v][i].sustained) sus += x > 0.5;
+      counts.push_back({spec.shear_velocities[i], static_cast<int>(data[v][i].sustained.size()), sus});
+    }
+    const double lowest = analysis::lowest_all_sustained(counts);
+    std::vector<std::size_t> used;
+    for (std::size_t i = 0; i < nu; ++i)
+      if (spec.shear_velocities[i] <= in.threshold_fit_max_shear_velocity + 1e-12 &&
+          (std::isnan(lowest) || spec.shear_velocities[i] >= lowest - 1e-12))
+        used.push_back(i);
+    variations.back()["threshold_fit_points"] = used.size();
+    variations.back()["lowest_all_sustained"] = number(lowest);
+    if (used.size() < 3) continue;
+    for (std::size_t s = 0; s < kSelections.size(); ++s)
+      for (std::size_t law = 0; law < kLaws.size(); ++law) {
+        const auto fit_on = [&](std::size_t vv, int r) {  // r < 0: the full ensemble
+          std::vector<double> u, y, se;
+          for (const auto i : used) {
+            const auto& p = data[vv][i].selection[s];
+            const auto& h = r < 0 ? p.value : p.replicates[static_cast<std::size_t>(r)];
+            u.push_back(spec.shear_velocities[i]);
+            y.push_back(kLaws[law].uses_mass ? h[1] : h[0]);
+            se.push_back(kLaws[law].uses_mass ? p.mass_se : p.flux_se);
+          }
+          return fit_threshold(law, u, y, se, in.air_density, in.gravity);
+        };
+        std::vector<double> rv, rb;
+        for (int r = 0; r < in.replicates; ++r) {
+          rv.push_back(fit_on(v, r));
+          rb.push_back(is_base ? 0.0 : fit_on(0, r));
+        }
+        const auto interval = is_base ? own_interval(rv, level) : paired_interval(rv, rb, level);
+        rows.push_back(row(var.name, kSelections[s], kLaws[law].key, "m/s", nan, fit_on(v, -1), fit_on(0, -1),
+                           interval, is_base));
+      }
+  }
+  json quantities = json::array();
+  for (const auto& q : kQuantities) quantities.push_back({{"key", q.key}, {"unit", q.unit}, {"label", q.label}});
+  quantities.push_back({{"key", "sustained_fraction"}, {"unit", "-"}, {"label", "fraction of samples sustaining transport"}});
+  quantities.push_back({{"key", "base_height"}, {"unit", "d"}, {"label", "transport base height above h"}});
+  for (const auto& l : kLaws) quantities.push_back({{"key", l.key}, {"unit", "m/s"}, {"label", l.key}});
+  return json{{"format_version", 1},
+              {"study", spec.name},
+              {"shear_velocities", spec.shear_velocities},
+              {"samples", spec.samples},
+              {"end_time", spec.end_time},
+              {"replicates", in.replicates},
+              {"confidence_level", level},
+              {"bootstrap_seed", in.bootstrap_seed},
+              {"threshold_fit_max_shear_velocity", in.threshold_fit_max_shear_velocity},
+              {"base", kBaseVariation},
+              {"selections", kSelections},
+              {"quantities", quantities},
+              {"variations", variations},
+              {"rows", rows}};
+}
+
+}  // namespace saltation::study

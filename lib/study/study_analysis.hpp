@@ -1,0 +1,82 @@
+#pragma once
+// The analysis of a study (issue 27): for every variation, headline quantity and u*, the
+// value, its difference from the base and a 95 % paired-bootstrap interval of that
+// difference over samples, with the verdict "moves" (the interval excludes zero) or "within
+// noise" (it holds zero).
+//
+// Pairing. Sample k at a given u* is the same launch in every variation (study_spec.hpp),
+// and every variation's replicate r at a given (u*, selection) averages the same sample
+// indices (analysis::resample_indices with one seed per u* and selection, the same for every
+// variation). So replicate r's difference keeps the launch's noise out of the difference
+// where the variation leaves the launch alone, and the interval is that of the difference,
+// not of two independent values. The transport base's height is the exception: its interval
+// comes from the counting family's own bootstrap (analysis/transport_base.hpp), and the
+// difference's interval adds the two half-widths in quadrature (independent, so wider than a
+// paired one).
+//
+// Headline quantities, under the transport base (K* = 1/2, docs/transport-base.md) and under
+// φ_b/2 (the "solid_fraction" selection):
+//  - Q_s, M_s, V_s: the late third of the ensemble mean (analysis/plateau.hpp's window);
+//  - L_s (Eq. 5; from above where the ensemble's Q overshoots, as fits.json) and L_s g/V_s²;
+//  - t_10 of M and of V (entering and staying within 10 % of saturation), their difference
+//    t_10(M) − t_10(V) (> 0: M settles later), the rates λ_M, λ_V and λ_M/λ_V (< 1: M relaxes
+//    slower) (analysis/relaxation.hpp);
+// per u*: the fraction of samples that sustain transport, and the transport base's height
+// [d]; per variation: u_t from the three laws of reproduction/threshold_report.hpp on the u*
+// from the lowest at which every sample sustains transport up to 1 m/s, when there are at
+// least three such u*.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "study/study_spec.hpp"
+
+namespace saltation::study {
+
+struct StudyAnalysisInputs {
+  std::filesystem::path folder;   ///< the study folder (variations/<name>/ensemble/...)
+  double air_density = 1.174;     ///< rho_f [kg/m^3]
+  double gravity = 9.81;          ///< g [m/s^2]
+  std::uint64_t bootstrap_seed = 1;
+  int replicates = 1000;
+  double confidence_level = 0.95;
+  int threads = 1;                ///< results do not depend on it
+  double threshold_fit_max_shear_velocity = 1.0;  ///< [m/s] the near-threshold laws' upper end
+  /// Called after each (variation, u*) is analysed, with the count done and the total.
+  std::function<void(std::size_t, std::size_t, const std::string&)> progress;
+};
+
+/// Reads every variation's ensemble files and sustained.json (the base's and every
+/// variation's must all be there: throws std::runtime_error naming the first missing one)
+/// and returns study.json: {"format_version", "study", ..., "variations": [...], "rows": [...]}.
+/// Each row: variation, selection ("transport_base", "solid_fraction" or "" for quantities
+/// that need none), quantity, unit, shear_velocity (null for u_t), value, base_value,
+/// difference, relative_difference, low, high (of the difference; for the base: of its
+/// value), successes, verdict ("base", "moves", "within noise", "no interval").
+[[nodiscard]] nlohmann::json analyse_study(const StudySpec& spec, const StudyAnalysisInputs& inputs);
+
+/// study.csv: one line per row of study.json.
+void write_study_csv(const std::filesystem::path& file, const nlohmann::json& study);
+
+/// study.md: per headline quantity, a table (variations × u*) of the differences from the
+/// base with their intervals, "moves" in bold; then the u_t table.
+void write_study_markdown(const std::filesystem::path& file, const nlohmann::json& study);
+
+/// The paired difference of replicate values (NaN: that replicate is undefined on either
+/// side): the percentile interval of x_r − y_r over the replicates defined on both sides, or
+/// none (NaN bounds) when fewer than max(2, min_success_fraction × replicates) are.
+struct PairedInterval {
+  double low = 0.0, high = 0.0;
+  int successes = 0;
+  [[nodiscard]] bool ok() const { return low == low && high == high; }
+};
+[[nodiscard]] PairedInterval paired_interval(const std::vector<double>& variant, const std::vector<double>& base,
+                                             double confidence_level, double min_success_fraction = 0.9);
+
+/// "moves" when the interval excludes zero, "within noise" when it holds it, "no interval".
+[[nodiscard]] const char* verdict(const PairedInterval& interval);
+
+}  // namespace saltation::study

@@ -1,0 +1,126 @@
+#include "study/study_record.hpp"
+
+#include <fmt/core.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace saltation::study {
+namespace {
+
+using nlohmann::json;
+
+// The "section.key = value" lines of a TOML text as to_toml writes it, comments dropped.
+std::set<std::string> key_lines(const std::string& toml) {
+  std::set<std::string> out;
+  std::istringstream in(toml);
+  std::string line, section;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (line[0] == '[') {
+      section = line.substr(1, line.find(']') - 1);
+      continue;
+    }
+    out.insert(section + "." + line);
+  }
+  return out;
+}
+
+std::string text_differences(const std::string& found, const std::string& wanted) {
+  const auto a = key_lines(found), b = key_lines(wanted);
+  std::string out;
+  for (const auto& l : a)
+    if (!b.count(l)) out += fmt::format("\n      folder has: {}", l);
+  for (const auto& l : b)
+    if (!a.count(l)) out += fmt::format("\n      study has:  {}", l);
+  return out;
+}
+
+json variation_record(const Variation& v) {
+  return json{{"reason", v.reason}, {"overrides", v.overrides}, {"config_tomls", v.config_tomls},
+              {"bed_config_toml", v.bed_config_toml}};
+}
+
+}  // namespace
+
+std::filesystem::path record_file(const std::filesystem::path& study_folder) {
+  return study_folder / "study-record.json";
+}
+
+json study_record(const StudySpec& spec) {
+  json vars = json::object();
+  for (const auto& v : spec.variations) vars[v.name] = variation_record(v);
+  return json{{"format", kStudyRecordFormat}, {"study", spec.name},       {"shear_velocities", spec.shear_velocities},
+              {"samples", spec.samples},       {"end_time", spec.end_time}, {"variations", vars}};
+}
+
+std::string record_conflict(const json& found, const StudySpec& spec) {
+  std::string out;
+  const json want = study_record(spec);
+  for (const char* key : {"study", "shear_velocities", "samples", "end_time"})
+    if (found.value(key, json()) != want[key])
+      out += fmt::format("\n  - {}: the folder has {}, the study file {}", key, found.value(key, json()).dump(),
+                         want[key].dump());
+  const json& fv = found.value("variations", json::object());
+  for (const auto& v : spec.variations) {
+    if (!fv.contains(v.name)) continue;  // a new variation extends the study
+    const json& old = fv[v.name];
+    const auto olds = old.value("config_tomls", std::vector<std::string>{});
+    for (std::size_t i = 0; i < v.config_tomls.size(); ++i) {
+      const std::string was = i < olds.size() ? olds[i] : std::string();
+      if (was != v.config_tomls[i])
+        out += fmt::format("\n  - variation \"{}\" at u* = {} m/s: its configuration changed:{}", v.name,
+                           spec.shear_velocities[i], text_differences(was, v.config_tomls[i]));
+    }
+    if (old.value("bed_config_toml", std::string()) != v.bed_config_toml)
+      out += fmt::format("\n  - variation \"{}\": its bed's configuration changed:{}", v.name,
+                         text_differences(old.value("bed_config_toml", std::string()), v.bed_config_toml));
+  }
+  return out.empty() ? out : out.substr(1);
+}
+
+json merged_record(const json& found, const StudySpec& spec) {
+  json out = study_record(spec);
+  if (found.is_object() && found.contains("variations"))
+    for (const auto& [name, v] : found["variations"].items())
+      if (!out["variations"].contains(name)) out["variations"][name] = v;
+  return out;
+}
+
+json read_record(const std::filesystem::path& study_folder) {
+  const auto file = record_file(study_folder);
+  if (!std::filesystem::exists(file)) return nullptr;
+  std::ifstream in(file);
+  const json j = json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded() || !j.is_object() || j.value("format", 0) != kStudyRecordFormat)
+    throw std::runtime_error(fmt::format("{}: not a study record of format {}; move the folder away or choose "
+                                         "another with --out",
+                                         file.string(), kStudyRecordFormat));
+  return j;
+}
+
+void claim_folder(const std::filesystem::path& study_folder, const StudySpec& spec) {
+  const json found = read_record(study_folder);
+  if (found.is_null() && std::filesystem::exists(study_folder) && !std::filesystem::is_empty(study_folder))
+    throw std::runtime_error(fmt::format("refusing to write into {}: it holds files but no {} (it is not a study "
+                                         "folder); choose another with --out",
+                                         study_folder.string(), record_file(study_folder).filename().string()));
+  if (!found.is_null())
+    if (const std::string conflict = record_conflict(found, spec); !conflict.empty())
+      throw std::runtime_error(fmt::format("refusing to write into {}: it holds another study's results:\n{}\n"
+                                           "Choose another folder with --out (or move this one away).",
+                                           study_folder.string(), conflict));
+  std::filesystem::create_directories(study_folder);
+  const auto file = record_file(study_folder);
+  const auto partial = file.string() + ".partial-write";
+  {
+    std::ofstream out(partial);
+    out << merged_record(found, spec).dump(2) << "\n";
+    if (!out) throw std::runtime_error(fmt::format("{}: could not write", partial));
+  }
+  std::filesystem::rename(partial, file);  // never a half-written record
+}
+
+}  // namespace saltation::study

@@ -1,0 +1,42 @@
+#pragma once
+// What a study folder holds (issue 27: "it never mixes results"): study-record.json, written
+// before anything runs, names the study, its u*, samples and end time, and every variation's
+// overrides and configuration texts. A rerun with the same study resumes; a study file that
+// adds variations extends the folder; anything else that differs (another study, other u*,
+// samples or end time, a variation whose configuration changed) is refused naming it.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "study/study_spec.hpp"
+
+namespace saltation::study {
+
+inline constexpr int kStudyRecordFormat = 1;
+
+/// <folder>/study-record.json
+[[nodiscard]] std::filesystem::path record_file(const std::filesystem::path& study_folder);
+
+/// The record of `spec` (every variation, with its configuration texts).
+[[nodiscard]] nlohmann::json study_record(const StudySpec& spec);
+
+/// "" when `spec` may run in a folder holding `found` (a record as study_record wrote it);
+/// otherwise every difference, one per line, each naming the field or the variation and what
+/// differs (for a changed configuration: the `section.key = value` lines of either side).
+[[nodiscard]] std::string record_conflict(const nlohmann::json& found, const StudySpec& spec);
+
+/// The record to write after a successful check: `found`'s variations that `spec` no longer
+/// names are kept (so that a later study cannot reuse their folders with another
+/// configuration), `spec`'s are added.
+[[nodiscard]] nlohmann::json merged_record(const nlohmann::json& found, const StudySpec& spec);
+
+/// Reads the folder's record; null when there is none. Throws std::runtime_error naming the
+/// file when it is not a study record of a known format.
+[[nodiscard]] nlohmann::json read_record(const std::filesystem::path& study_folder);
+
+/// Throws std::runtime_error (naming the folder and every difference) when the folder holds
+/// a conflicting record, or holds files but no record (it is not a study folder). Otherwise
+/// creates the folder and writes the merged record.
+void claim_folder(const std::filesystem::path& study_folder, const StudySpec& spec);
+
+}  // namespace saltation::study

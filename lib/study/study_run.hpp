@@ -1,0 +1,55 @@
+#pragma once
+// Runs a study (study_spec.hpp): per variation, in the study file's order (the likely larger
+// effects first, so that an interrupted study has measured those), its bed once, then every
+// (u*, sample) not yet finished through the sweep machinery (shared among threads and MPI
+// ranks like `reproduce`), then its ensemble files and beside each one
+// `<label>.sustained.json` (per sample: does it sustain transport, analysis/
+// transport_sustained.hpp; small, so that a folder without its run files keeps the verdicts).
+//
+// Resuming: a sample whose run file exists is finished; a point whose ensemble file exists is
+// finished even without its run files (a study committed in pieces keeps its ensembles and
+// companions, not the run files). Interrupted samples resume from their checkpoints. The
+// folder must have been claimed first (study_record.hpp).
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ensemble/communicator.hpp"
+#include "ensemble/job_runner.hpp"
+#include "study/study_spec.hpp"
+
+namespace saltation::study {
+
+struct StudyRunOptions {
+  int threads = 1;
+  const std::atomic<bool>* stop_requested = nullptr;
+  std::function<sim::Provenance(const sim::SimulationConfig&)> provenance_of;  ///< required
+  /// Only these variations (by name) are run now; empty: all (a study run in pieces).
+  std::vector<std::string> only;
+  /// Rank 0: a bed is being prepared (variation, simulated time [s], KE ratio [-]).
+  std::function<void(const std::string&, double, double)> bed_progress;
+  /// Rank 0: a variation's samples progress (variation, the jobs' progress).
+  std::function<void(const std::string&, const ensemble::JobsProgress&)> jobs_progress;
+  /// Rank 0: a variation is finished or found finished (variation, samples run, found).
+  std::function<void(const std::string&, std::size_t, std::size_t)> variation_done;
+};
+
+struct StudyRunResult {
+  std::size_t completed = 0;     ///< samples run now
+  std::size_t skipped = 0;       ///< samples found finished (run file or ensemble)
+  bool interrupted = false;
+  std::vector<std::string> errors;
+  std::vector<std::string> finished_variations;  ///< every point reduced
+};
+
+/// ".../ensemble/ustar_1.20.h5" -> ".../ensemble/ustar_1.20.sustained.json"
+[[nodiscard]] std::filesystem::path sustained_file(const std::filesystem::path& ensemble_file);
+
+/// Collective. Stops at the first variation with failed samples (their errors returned) or
+/// when a stop is requested.
+[[nodiscard]] StudyRunResult run_study(const StudySpec& spec, const std::filesystem::path& study_folder,
+                                       const StudyRunOptions& options, ensemble::Communicator& comm);
+
+}  // namespace saltation::study

@@ -1,0 +1,65 @@
+#pragma once
+// A sensitivity study (issue 27): one base configuration, the u* values, the samples per u*
+// and the end time, and named variations of the base, each run through the sweep machinery
+// of `reproduce` into a folder of its own:
+//   <study folder>/variations/<name>/{bed.h5, runs/<label>/sample_<k>.h5, ensemble/<label>.h5}
+// Sample k at the i-th u* has run.sample = i * kSamplesPerShearVelocityStride + k in every
+// variation, so each variation's launches are those of the base: their differences are
+// paired (study_analysis.hpp). Every variation prepares its own bed from its own
+// configuration, once: a bed depends on grains, geometry, contacts and the time step, and
+// preparing it again where none of these changed gives the base's bed bit for bit (which
+// study.json records) at the cost of one settling.
+//
+// The library never parses text: apps/ reads the study file and fills the configurations
+// and their TOML texts (what every output records).
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "ensemble/sweep.hpp"
+#include "sim/config.hpp"
+
+namespace saltation::study {
+
+/// The variation every other is compared with: the base configuration itself.
+inline constexpr const char* kBaseVariation = "base";
+
+struct Variation {
+  std::string name;                    ///< [a-z0-9_.-]+, unique; its folder's name
+  std::string reason;                  ///< one line: why this choice is open
+  std::vector<std::string> overrides;  ///< "key=value" as the study file gives them (recorded)
+  /// Per u* of the study, in its order: the base with the overrides applied and u* set.
+  std::vector<sim::SimulationConfig> configs;
+  std::vector<std::string> config_tomls;  ///< the TOML text of each configs[i]
+  sim::SimulationConfig bed_config;       ///< what its bed is prepared with (the overrides, base u*)
+  std::string bed_config_toml;
+};
+
+struct StudySpec {
+  std::string name;                    ///< e.g. "unstated-choices"
+  std::string source_text;             ///< the study file as read (recorded in the folder)
+  std::vector<double> shear_velocities;  ///< [m/s], increasing
+  std::size_t samples = 6;             ///< per u* and variation
+  double end_time = 3.0;               ///< [s] simulated time per sample
+  std::vector<Variation> variations;   ///< [0] is the base (kBaseVariation)
+};
+
+/// Every problem, each naming the field and the allowed values: no u*, u* not positive or not
+/// increasing, fewer than 2 samples (a bootstrap needs them), end time not positive, no base
+/// first, a name that is empty, not [a-z0-9_.-]+ or repeated, an empty reason, a variation
+/// whose configurations equal the base's (it would measure nothing), sizes that disagree.
+[[nodiscard]] std::vector<std::string> validate(const StudySpec& spec);
+
+/// Throws std::invalid_argument listing every problem of validate().
+void require_valid(const StudySpec& spec);
+
+/// <folder>/variations/<name>
+[[nodiscard]] std::filesystem::path variation_folder(const std::filesystem::path& study_folder,
+                                                     const std::string& variation);
+
+/// The variation's sweep (its points in the study's u* order, shear_index = position).
+[[nodiscard]] ensemble::SweepPlan variation_plan(const StudySpec& spec, const std::filesystem::path& study_folder,
+                                                 std::size_t variation);
+
+}  // namespace saltation::study
