@@ -41,6 +41,14 @@ std::vector<Job> descent_jobs(const DescentPlan& plan, std::size_t step,
   return jobs;
 }
 
+std::vector<std::string> descent_conflicts(
+    const DescentPlan& plan, const std::function<sim::Provenance(const sim::SimulationConfig&)>& provenance_of) {
+  std::vector<std::string> out;
+  for (std::size_t j = 0; j < plan.steps.size(); ++j)
+    for (auto& c : sweep_conflicts(descent_step(plan, j), provenance_of)) out.push_back(std::move(c));
+  return out;
+}
+
 DescentResult run_descent(
     const DescentPlan& plan, const sim::PreparedBed& bed, const JobsOptions& options,
     const std::function<sim::Provenance(const sim::SimulationConfig&)>& provenance_of,
@@ -48,16 +56,21 @@ DescentResult run_descent(
     Communicator& comm) {
   if (const auto p = plan.validate(); !p.empty()) throw std::invalid_argument("invalid DescentPlan: " + p.front());
   // Rank 0's look at the disk, for everyone (as run_jobs_on_ranks): every rank throws alike.
-  std::string missing;
-  if (comm.rank() == 0)
+  // Every step's files are checked before the first runs: a finished step's ensemble file
+  // is reused as it is.
+  std::string problem;
+  if (comm.rank() == 0) {
     for (const auto& f : plan.start_files)
       if (!std::filesystem::exists(f)) {
-        missing = f.string();
+        problem = fmt::format("descent: the start state {} does not exist (run the sweep first)", f.string());
         break;
       }
-  missing = comm.broadcast(missing);
-  if (!missing.empty())
-    throw CollectiveError(fmt::format("descent: the start state {} does not exist (run the sweep first)", missing));
+    if (problem.empty())
+      if (const auto conflicts = descent_conflicts(plan, provenance_of); !conflicts.empty())
+        problem = "descent: " + ConfigurationConflict::describe(conflicts);
+  }
+  problem = comm.broadcast(problem);
+  if (!problem.empty()) throw CollectiveError(problem);
   DescentResult out;
   for (std::size_t j = 0; j < plan.steps.size(); ++j) {
     // The totals over all ranks, the same on every rank: they all return here together.

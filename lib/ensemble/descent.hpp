@@ -41,6 +41,11 @@ struct DescentPlan {
     const DescentPlan& plan, std::size_t step,
     const std::function<sim::Provenance(const sim::SimulationConfig&)>& provenance_of);
 
+/// The descent's existing files made with another configuration than their step's: every
+/// step's samples, checkpoints, ensemble file and companion (sweep_conflicts of each step).
+[[nodiscard]] std::vector<std::string> descent_conflicts(
+    const DescentPlan& plan, const std::function<sim::Provenance(const sim::SimulationConfig&)>& provenance_of);
+
 struct DescentResult {
   std::size_t steps_done = 0;      ///< steps whose samples are all finished and reduced
   bool transport_died = false;     ///< stopped after a step where no sample sustained transport
@@ -54,7 +59,9 @@ struct DescentResult {
 /// the sweep's: run_jobs_on_ranks), reduces each finished step to its ensemble file (rank 0)
 /// and asks `transport_left(step, sample files)` (rank 0, its answer broadcast) whether any
 /// sample still sustains transport; the first step where none does is the last one run.
-/// Steps already on disk are skipped, so a rerun continues an interrupted descent. Collective:
+/// Steps already on disk are skipped, so a rerun continues an interrupted descent; before
+/// the first step, every step's files are checked (descent_conflicts) and any made with
+/// another configuration make every rank throw CollectiveError, having run nothing. Collective:
 /// every rank calls it, and every rank returns the same result. The ranks share a filesystem
 /// (as the sweep's): each step starts from files other ranks wrote. The results do not depend
 /// on the number of ranks or threads.

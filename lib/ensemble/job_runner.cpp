@@ -5,11 +5,40 @@
 #include <mutex>
 #include <thread>
 
+#include "sim/results_folder.hpp"
 #include "sim/run.hpp"
 
 namespace saltation::ensemble {
 
+std::vector<std::string> output_conflicts(const std::vector<Job>& jobs) {
+  std::vector<std::string> out;
+  for (const Job& job : jobs) {
+    sim::RunOptions run;
+    run.output = job.output;
+    // A finished output is read by nobody else before the reduction; its checkpoint, if any,
+    // is never resumed. An unreadable checkpoint fails its run, which names it.
+    const bool finished = std::filesystem::exists(job.output);
+    const auto file = finished ? job.output : sim::checkpoint_path(run);
+    if (!finished && !std::filesystem::exists(file)) continue;
+    if (auto c = sim::file_config_conflict(file, job.provenance.config_toml, finished); !c.empty())
+      out.push_back(std::move(c));
+  }
+  return out;
+}
+
+ConfigurationConflict::ConfigurationConflict(std::vector<std::string> conflicts)
+    : std::runtime_error(describe(conflicts)), conflicts_(std::move(conflicts)) {}
+
+std::string ConfigurationConflict::describe(const std::vector<std::string>& conflicts) {
+  std::string msg = fmt::format("{} file(s) made with another configuration than this run's (a results folder "
+                                "holds one configuration; move them away, or run with the configuration that "
+                                "made them):", conflicts.size());
+  for (const auto& c : conflicts) msg += "\n  - " + c;
+  return msg;
+}
+
 JobsResult run_jobs(const std::vector<Job>& jobs, const sim::PreparedBed& bed, const JobsOptions& options) {
+  if (auto conflicts = output_conflicts(jobs); !conflicts.empty()) throw ConfigurationConflict(std::move(conflicts));
   JobsResult result;
   std::vector<std::size_t> todo;
   for (std::size_t k = 0; k < jobs.size(); ++k) {

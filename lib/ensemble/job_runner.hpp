@@ -5,6 +5,7 @@
 #include <atomic>
 #include <filesystem>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -44,8 +45,31 @@ struct JobsResult {
   std::vector<std::string> errors;  ///< one message per failed job, naming its file
 };
 
+/// The existing files of these jobs made with another configuration than the job's
+/// (`provenance.config_toml`; sim::file_config_conflict): finished outputs, and the
+/// checkpoints a run would resume. One message per file, naming it and every differing
+/// key; a finished output whose configuration cannot be read is listed too, a checkpoint
+/// that cannot be read is not (its run reads it and fails naming it).
+[[nodiscard]] std::vector<std::string> output_conflicts(const std::vector<Job>& jobs);
+
+/// What run_jobs throws, before it runs anything, when output_conflicts finds files: a
+/// folder holds one configuration, and a finished sample of another is never counted as
+/// this one's.
+class ConfigurationConflict : public std::runtime_error {
+ public:
+  explicit ConfigurationConflict(std::vector<std::string> conflicts);
+  [[nodiscard]] const std::vector<std::string>& conflicts() const { return conflicts_; }
+  /// The message of these conflicts: how many files, each on its own line.
+  [[nodiscard]] static std::string describe(const std::vector<std::string>& conflicts);
+
+ private:
+  std::vector<std::string> conflicts_;
+};
+
 /// Runs every job whose output does not exist yet (resuming from its checkpoint if there
-/// is one); jobs with an existing output are finished runs and are skipped.
+/// is one); jobs with an existing output are finished runs and are skipped. Throws
+/// ConfigurationConflict, having run nothing, if an existing output or checkpoint was made
+/// with another configuration (output_conflicts).
 [[nodiscard]] JobsResult run_jobs(const std::vector<Job>& jobs, const sim::PreparedBed& bed,
                                   const JobsOptions& options);
 

@@ -95,11 +95,18 @@ JobsResult run_jobs_on_ranks(const std::vector<Job>& jobs, const sim::PreparedBe
                              Communicator& comm) {
   // Rank 0's look at the disk, for everyone: ranks that looked themselves could disagree
   // (a shared file system's caches) and then run a sample twice or never.
+  // It also checks, before any rank runs anything, that every file on disk belongs to this
+  // configuration; its refusal, if any, follows the finished flags.
   std::string seen(jobs.size(), '0');
-  if (comm.rank() == 0)
+  if (comm.rank() == 0) {
     for (std::size_t k = 0; k < jobs.size(); ++k)
       if (std::filesystem::exists(jobs[k].output)) seen[k] = '1';
+    if (const auto conflicts = output_conflicts(jobs); !conflicts.empty())
+      seen += kSeparator + ConfigurationConflict::describe(conflicts);
+  }
   seen = comm.broadcast(seen);
+  if (seen.size() > jobs.size() && seen[jobs.size()] == kSeparator)
+    throw CollectiveError(seen.substr(jobs.size() + 1));  // every rank, having run nothing
   if (seen.size() != jobs.size())
     throw std::runtime_error(fmt::format("run_jobs_on_ranks: rank 0 has {} jobs, rank {} has {}; every rank must "
                                          "be given the same sweep", seen.size(), comm.rank(), jobs.size()));

@@ -13,6 +13,8 @@ namespace saltation::ensemble {
 /// Collective: every rank calls it with the same jobs. Rank 0 decides which jobs are
 /// finished (their output exists) and tells the others, so that all ranks share one view
 /// of the file system; the unfinished ones are spread by assign_ranks(expected_steps).
+/// Throws CollectiveError on every rank, before any runs anything, when rank 0 finds files
+/// of these jobs made with another configuration (output_conflicts).
 /// `options.progress` sees this rank's share only. Returns the totals over all ranks
 /// (skipped, completed, interrupted if any rank was, every rank's errors, each marked
 /// with its rank), the same on every rank.

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include "ensemble/reduction.hpp"
+#include "sim/results_folder.hpp"
 
 namespace saltation::ensemble {
 
@@ -19,8 +20,10 @@ std::filesystem::path ensemble_file(const SweepPlan& plan, const SweepPoint& poi
   return plan.folder / "ensemble" / (point.label + ".h5");
 }
 
-std::vector<Job> sweep_jobs(const SweepPlan& plan,
-                            const std::function<sim::Provenance(const sim::SimulationConfig&)>& provenance_of) {
+namespace {
+// The jobs of a plan, writing nothing.
+std::vector<Job> plan_jobs(const SweepPlan& plan,
+                           const std::function<sim::Provenance(const sim::SimulationConfig&)>& provenance_of) {
   std::vector<Job> jobs;
   // Interleave the shear velocities so that an interrupted sweep has some samples of each.
   for (std::size_t k = 0; k < plan.samples; ++k) {
@@ -31,11 +34,31 @@ std::vector<Job> sweep_jobs(const SweepPlan& plan,
       if (const auto o = point.sample_overrides.find(k); o != point.sample_overrides.end()) o->second(job.config);
       job.output = sample_files(plan, point)[k];
       job.provenance = provenance_of(job.config);
-      std::filesystem::create_directories(job.output.parent_path());
       jobs.push_back(std::move(job));
     }
   }
   return jobs;
+}
+}  // namespace
+
+std::vector<Job> sweep_jobs(const SweepPlan& plan,
+                            const std::function<sim::Provenance(const sim::SimulationConfig&)>& provenance_of) {
+  auto jobs = plan_jobs(plan, provenance_of);
+  for (const auto& job : jobs) std::filesystem::create_directories(job.output.parent_path());
+  return jobs;
+}
+
+std::vector<std::string> sweep_conflicts(
+    const SweepPlan& plan, const std::function<sim::Provenance(const sim::SimulationConfig&)>& provenance_of) {
+  std::vector<std::string> out = output_conflicts(plan_jobs(plan, provenance_of));  // writes nothing
+  for (const auto& point : plan.points) {
+    const std::string wanted = provenance_of(point.config).config_toml;
+    const auto ensemble = ensemble_file(plan, point);
+    for (const auto& f : {ensemble, samples_file(ensemble)})
+      if (std::filesystem::exists(f))
+        if (auto c = sim::file_config_conflict(f, wanted); !c.empty()) out.push_back(std::move(c));
+  }
+  return out;
 }
 
 std::vector<std::filesystem::path> reduce_sweep(

@@ -37,12 +37,22 @@ struct SweepPlan {
 /// The default label of a shear velocity: "ustar_1.20".
 [[nodiscard]] std::string shear_label(double shear_velocity);
 
-/// The jobs of a plan; `provenance_of` gives each job's provenance from its config.
+/// The jobs of a plan; `provenance_of` gives each job's provenance from its config. Makes
+/// each output's folder.
 [[nodiscard]] std::vector<Job> sweep_jobs(
     const SweepPlan& plan, const std::function<sim::Provenance(const sim::SimulationConfig&)>& provenance_of);
 
 [[nodiscard]] std::filesystem::path ensemble_file(const SweepPlan& plan, const SweepPoint& point);
 [[nodiscard]] std::vector<std::filesystem::path> sample_files(const SweepPlan& plan, const SweepPoint& point);
+
+/// The plan's existing files made with another configuration than the plan's: the samples
+/// and their checkpoints (output_conflicts), each ensemble file and its companion (against
+/// `provenance_of(point.config)`, what reduce_sweep records). One message per file, naming
+/// it and each differing key; empty when the folder holds only this plan's configuration.
+/// Writes nothing.
+/// A file whose configuration cannot be read is listed too.
+[[nodiscard]] std::vector<std::string> sweep_conflicts(
+    const SweepPlan& plan, const std::function<sim::Provenance(const sim::SimulationConfig&)>& provenance_of);
 
 /// Reduces every point whose samples are all finished; returns the ensemble files written.
 std::vector<std::filesystem::path> reduce_sweep(
