@@ -3,6 +3,7 @@
 // the time-step check of §3, tables and figures, all in one results folder.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <cstdlib>
@@ -65,9 +66,8 @@ void run_plots(const std::filesystem::path& folder) {
 ensemble::JobsResult simulate_and_reduce(const ensemble::SweepPlan& all, const std::filesystem::path& bed_file,
                                          int threads, std::chrono::steady_clock::time_point wall_start,
                                          ensemble::Communicator& comm) {
-  auto provenance_of = [](const sim::SimulationConfig& c) { return app::make_provenance(c); };
   const sim::PreparedBed bed = sim::load_bed(bed_file);
-  const auto jobs = ensemble::sweep_jobs(all, provenance_of);
+  const auto jobs = ensemble::sweep_jobs(all, app::make_provenance);
 
   // Rank 0 speaks for the job; with several ranks its progress is its own share's.
   const std::string label = comm.size() > 1 ? fmt::format("reproduce (rank 0 of {})", comm.size()) : "reproduce";
@@ -95,14 +95,13 @@ ensemble::JobsResult simulate_and_reduce(const ensemble::SweepPlan& all, const s
   if (comm.rank() != 0) return result;  // the shared outputs are rank 0's
   progress.finish(fmt::format("{} samples run, {} found finished{}", result.completed, result.skipped,
                               comm.size() > 1 ? fmt::format(" on {} ranks", comm.size()) : ""));
-  (void)ensemble::reduce_sweep(all, provenance_of);
+  (void)ensemble::reduce_sweep(all, app::make_provenance);
   return result;
 }
 
 // Collective: every rank runs its share of each step; rank 0 reports.
 void run_descent_stage(const ensemble::DescentPlan& plan, const std::filesystem::path& bed_file, int threads,
                        const analysis::SustainOptions& sustain, ensemble::Communicator& comm) {
-  auto provenance_of = [](const sim::SimulationConfig& c) { return app::make_provenance(c); };
   const std::string label = comm.size() > 1 ? fmt::format("descent (rank 0 of {})", comm.size()) : "descent";
   app::ProgressPrinter progress(label);
   ensemble::JobsOptions options;
@@ -112,7 +111,7 @@ void run_descent_stage(const ensemble::DescentPlan& plan, const std::filesystem:
     options.progress = [&](const ensemble::JobsProgress& p) {
       progress.update(p.fraction, fmt::format("{}/{} samples of this step done", p.finished, p.total));
     };
-  const auto r = ensemble::run_descent(plan, sim::load_bed(bed_file), options, provenance_of,
+  const auto r = ensemble::run_descent(plan, sim::load_bed(bed_file), options, app::make_provenance,
                                        [&](std::size_t, const std::vector<std::filesystem::path>& files) {
                                          return reproduction::any_sustains(files, sustain);
                                        },
@@ -133,10 +132,25 @@ void run_descent_stage(const ensemble::DescentPlan& plan, const std::filesystem:
                                 r.transport_died ? ", where transport died" : ""));
 }
 
+// time.end_time from --config or --set would be replaced by the preset's or --end-time's: refuse
+// unless it is that anyway. A configuration file holding the default (as `config --defaults`
+// writes it) asks for nothing; a --set always asks.
+void check_end_time(const ReproduceArgs& args, double asked, double preset_end_time) {
+  const double used = args.end_time > 0 ? args.end_time : preset_end_time;
+  const bool on_line = std::ranges::any_of(args.overrides, [](const std::string& o) { return o.starts_with("time.end_time="); });
+  if (asked == used || !(on_line || asked != sim::SimulationConfig{}.time.end_time)) return;
+  throw ensemble::CollectiveError(fmt::format(
+      "time.end_time = {} s from {} is not what reproduce runs ({} s, {}); give --end-time {} to run that long, or "
+      "leave time.end_time out of --config and --set",
+      asked, on_line ? "--set" : "--config " + args.config, used,
+      args.end_time > 0 ? "from --end-time" : fmt::format("the {} preset's", args.preset), asked));
+}
+
 void reproduce(const ReproduceArgs& args) {
   const auto wall_start = std::chrono::steady_clock::now();
   const reproduction::Preset preset = reproduction::preset_named(args.preset);
   sim::SimulationConfig base = app::config_from(args.config, args.overrides);
+  check_end_time(args, base.time.end_time, preset.end_time);
   base.time.end_time = args.end_time > 0 ? args.end_time : preset.end_time;
   const std::size_t samples = static_cast<std::size_t>(args.samples > 0 ? args.samples : preset.samples);
   const auto shear = args.shear_velocities.empty() ? preset.shear_velocities : args.shear_velocities;
@@ -147,25 +161,9 @@ void reproduce(const ReproduceArgs& args) {
   sim::require_valid(base);
   if (args.analysis_only && comm.rank() != 0) return;  // nothing to share: rank 0 refits
   const std::filesystem::path folder = args.out.empty() ? sim::default_reproduction_folder(args.preset) : std::filesystem::path(args.out);
-  app::check_results_folder(folder, {args.preset, app::toml_key_values(app::to_toml(base, false)), shear, samples},
-                            args.force);
-  if (!args.analysis_only) std::filesystem::create_directories(folder);
-
-  // 1. The bed, once (rank 0, the others wait for it); reused when the folder already has one.
   const auto bed_file = folder / "bed.h5";
-  if (!args.analysis_only && comm.rank() == 0 && !std::filesystem::exists(bed_file)) {
-    app::ProgressPrinter progress("bed");
-    sim::Provenance prov = app::make_provenance(base);
-    const auto bed = sim::prepare_bed(base, [&](double t, double ke) {
-      progress.update(t / base.bed_preparation.max_settle_time, fmt::format("t = {:.3f} s  KE/(N m g d) = {:.2e}", t, ke));
-    });
-    prov.end_time = sim::utc_now();
-    sim::save_bed(bed_file, bed, prov);
-    progress.finish(fmt::format("{} grains settled in {:.2f} s", bed.state.size(), bed.settle_time));
-  }
-  if (!args.analysis_only) comm.barrier();
 
-  // 2. The sweep, and the time-step check at u* = 1.2 m/s with half the step (model.md §3).
+  // The sweep, and the time-step check at u* = 1.2 m/s with half the step (model.md §3).
   ensemble::SweepPlan plan;
   plan.folder = folder;
   plan.samples = samples;
@@ -186,9 +184,57 @@ void reproduce(const ReproduceArgs& args) {
   }
   ensemble::SweepPlan all = plan;
   all.points.insert(all.points.end(), dt_points.begin(), dt_points.end());
+  std::optional<ensemble::DescentPlan> descent;
+  if (!args.no_descent) {
+    // Its own stream block after the sweep's and the time-step check's (labels only: nothing is launched).
+    descent = reproduction::descent_plan(plan, base, preset, {args.descent_steps, args.descent_step_time, args.descent_samples},
+                                         shear.size() + 1);
+    if (!descent && comm.rank() == 0)
+      fmt::print("descent: skipped, the sweep has no u* = {} m/s to start from\n", preset.descent_start);
+  }
+
+  // 0. The folder holds one configuration (issue 28): rank 0 compares every file the run would
+  // reuse with the configuration it must have, and refuses, or with --force moves the folder
+  // aside; every rank follows its verdict, before anything is written.
+  std::string refusal;
+  if (comm.rank() == 0) {
+    try {
+      std::vector<std::string> conflicts;
+      if (std::filesystem::exists(bed_file))
+        if (auto c = sim::file_config_conflict(bed_file, app::to_toml(base, false)); !c.empty())
+          conflicts.push_back(std::move(c));
+      for (auto& c : ensemble::sweep_conflicts(all, app::make_provenance)) conflicts.push_back(std::move(c));
+      if (descent)
+        for (auto& c : ensemble::descent_conflicts(*descent, app::make_provenance)) conflicts.push_back(std::move(c));
+      (void)app::check_results_folder(folder, {args.preset, sim::toml_key_values(app::to_toml(base, false)), shear, samples},
+                                      conflicts, args.force);
+    } catch (const std::exception& e) {
+      refusal = e.what();
+    }
+  }
+  if (!args.analysis_only) refusal = comm.broadcast(refusal);  // under --analysis-only rank 0 is alone
+  if (!refusal.empty()) throw ensemble::CollectiveError(refusal);
+  if (!args.analysis_only) std::filesystem::create_directories(folder);
+
+  // 1. The bed, once (rank 0, the others wait for it); reused when the folder already has one
+  // (of this configuration, checked above).
+  if (!args.analysis_only && comm.rank() == 0 && !std::filesystem::exists(bed_file)) {
+    app::ProgressPrinter progress("bed");
+    sim::Provenance prov = app::make_provenance(base);
+    const auto bed = sim::prepare_bed(base, [&](double t, double ke) {
+      progress.update(t / base.bed_preparation.max_settle_time, fmt::format("t = {:.3f} s  KE/(N m g d) = {:.2e}", t, ke));
+    });
+    prov.end_time = sim::utc_now();
+    sim::save_bed(bed_file, bed, prov);
+    progress.finish(fmt::format("{} grains settled in {:.2f} s", bed.state.size(), bed.settle_time));
+  }
+  if (!args.analysis_only) comm.barrier();
+
+  // 2. The sweep's samples and their ensemble files.
   ensemble::JobsResult result;
   if (args.analysis_only) {
-    // Refit what is on disk: the ensemble files are the analysis' only input.
+    // Refit what is on disk (of this configuration, checked above): the ensemble files are
+    // the analysis' only input.
     for (const auto& p : all.points) {
       const auto f = ensemble::ensemble_file(all, p);
       if (!std::filesystem::exists(f))
@@ -201,15 +247,7 @@ void reproduce(const ReproduceArgs& args) {
     result = simulate_and_reduce(all, bed_file, threads, wall_start, comm);
   }
   const analysis::SustainOptions sustain;  // the documented default criterion
-  std::optional<ensemble::DescentPlan> descent;
-  if (!args.no_descent) {
-    // Its own stream block after the sweep's and the time-step check's (labels only: nothing is launched).
-    descent = reproduction::descent_plan(plan, base, preset, {args.descent_steps, args.descent_step_time, args.descent_samples},
-                                         shear.size() + 1);
-    if (!descent && comm.rank() == 0)
-      fmt::print("descent: skipped, the sweep has no u* = {} m/s to start from\n", preset.descent_start);
-    if (descent && !args.analysis_only) run_descent_stage(*descent, bed_file, threads, sustain, comm);
-  }
+  if (descent && !args.analysis_only) run_descent_stage(*descent, bed_file, threads, sustain, comm);
   if (comm.rank() != 0) return;  // the analysis and its outputs are rank 0's
   const auto rest_points = reproduction::threshold_points(plan);
 
@@ -288,7 +326,9 @@ void register_reproduce(CLI::App& parent) {
   cmd->add_option("--set", args->overrides, "Override a key of the base configuration");
   cmd->add_option("--shear-velocities", args->shear_velocities, "u* values [m/s] instead of the preset's");
   cmd->add_option("--samples", args->samples, "Samples per u* instead of the preset's");
-  cmd->add_option("--end-time", args->end_time, "Simulated time per run [s] instead of the preset's");
+  cmd->add_option("--end-time", args->end_time,
+                  "Simulated time per run [s] instead of the preset's (time.end_time in --config or --set "
+                  "other than the preset's is refused: give it here)");
   cmd->add_option("--threads", args->threads,
                   "Worker threads (per rank under mpirun; default: all cores, shared among the host's ranks); "
                   "results do not depend on it");
@@ -309,11 +349,15 @@ void register_reproduce(CLI::App& parent) {
   cmd->add_option("--descent-samples", args->descent_samples, "Samples that descend instead of the preset's");
   cmd->add_flag("--no-descent", args->no_descent, "Skip the threshold's descent from saturated states");
   cmd->add_flag("--no-plots", args->no_plots, "Do not draw the figures");
-  cmd->add_flag("--analysis-only", args->analysis_only,
+  auto* analysis_only = cmd->add_flag("--analysis-only", args->analysis_only,
                 "Skip bed, simulation and reduction: refit the folder's existing ensemble files (give the same "
                 "sweep options as the run that wrote them)");
   cmd->add_flag("--json", args->json, "Print fits.json instead of the summary");
-  cmd->add_flag("--force", args->force, "Write over a folder holding results of another preset or configuration");
+  cmd->add_flag("--force", args->force,
+                "When the folder holds results of another preset or configuration (any file of it made "
+                "otherwise), move the whole folder aside to <folder>.replaced-<UTC time> and start afresh; "
+                "nothing is deleted")
+      ->excludes(analysis_only);
   cmd->callback([args] { reproduce(*args); });
 }
 const saltation::app::CommandRegistration reg{"reproduce", register_reproduce};

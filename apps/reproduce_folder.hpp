@@ -1,23 +1,28 @@
 #pragma once
-// What an existing `saltation reproduce` results folder was made with (its fits.json, or
-// for an interrupted run its bed.h5), for sim::results_conflict (issue 16).
+// What an existing `saltation reproduce` results folder was made with (its fits.json), for
+// sim::results_conflict (issue 16), and what to do when it, or any file the run would
+// reuse, was made otherwise (issue 28): refuse, or with --force move the folder aside.
 #include <filesystem>
 #include <optional>
-#include <string_view>
+#include <string>
+#include <vector>
 
 #include "sim/config.hpp"
 #include "sim/results_folder.hpp"
 
 namespace saltation::app {
 
-/// "section.key" -> value of every `key = value` line of TOML as to_toml() writes it.
-[[nodiscard]] std::map<std::string, std::string> toml_key_values(std::string_view toml_text);
-
-/// The identity of the results in `folder`, or nothing when it holds none.
+/// The identity of the results in `folder` (its fits.json), or nothing when it has none.
 [[nodiscard]] std::optional<sim::ResultsIdentity> read_results_identity(const std::filesystem::path& folder);
 
-/// Throws std::runtime_error if `folder` holds results made otherwise than `wanted`, unless
-/// `force`; the message names the folder, what it found and how to proceed.
-void check_results_folder(const std::filesystem::path& folder, const sim::ResultsIdentity& wanted, bool force);
+/// Checks `folder` before a reproduction made as `wanted` writes to it: its fits.json
+/// (results_conflict) and `file_conflicts`, the files of the run's plan made with another
+/// configuration (sim::file_config_conflict, ensemble::sweep_conflicts). When anything
+/// does not belong, throws std::runtime_error naming the folder, everything found and how
+/// to proceed, unless `force`: then it moves the folder aside whole
+/// (sim::move_results_aside), says so on stderr, and returns where it went.
+std::optional<std::filesystem::path> check_results_folder(const std::filesystem::path& folder,
+                                                          const sim::ResultsIdentity& wanted,
+                                                          const std::vector<std::string>& file_conflicts, bool force);
 
 }  // namespace saltation::app

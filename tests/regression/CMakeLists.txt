@@ -34,6 +34,15 @@ if(SALTATION_HAVE_MPI)
   set_tests_properties(mpi.failed_sample PROPERTIES LABELS "mpi;integration;slow" TIMEOUT 120)
 endif()
 
+# A results folder holds one configuration (issue 28): a changed configuration is refused by
+# name and writes nothing; --force moves the old folder aside whole; a folder holding one file
+# of another configuration is refused, --analysis-only too; a replaced end time is refused.
+# Seconds, on the tests' small bed.
+add_test(NAME integration.reproduce_force
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_reproduce_force.sh $<TARGET_FILE:saltation>
+                 ${CMAKE_BINARY_DIR}/reproduce-force)
+set_tests_properties(integration.reproduce_force PROPERTIES LABELS integration TIMEOUT 600)
+
 # A run killed with SIGKILL leaves its checkpoint intact and resumes bit-identically (issue 4).
 add_test(NAME integration.kill_and_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_kill_and_resume.sh $<TARGET_FILE:saltation>

@@ -20,7 +20,7 @@ std::filesystem::path fresh_folder(const std::string& name) {
 sim::ResultsIdentity identity_of(const std::string& preset, double end_time, std::size_t samples) {
   sim::SimulationConfig c;
   c.time.end_time = end_time;
-  return {preset, app::toml_key_values(app::to_toml(c, false)), {0.6, 1.2}, samples};
+  return {preset, sim::toml_key_values(app::to_toml(c, false)), {0.6, 1.2}, samples};
 }
 
 void write_fits(const std::filesystem::path& dir, const sim::ResultsIdentity& id, double end_time) {
@@ -36,7 +36,7 @@ void write_fits(const std::filesystem::path& dir, const sim::ResultsIdentity& id
 }  // namespace
 
 TEST(ReproduceFolder, TomlKeyValuesReadsWhatToTomlWrites) {
-  const auto kv = app::toml_key_values(app::to_toml(sim::SimulationConfig{}, true));
+  const auto kv = sim::toml_key_values(app::to_toml(sim::SimulationConfig{}, true));
   EXPECT_EQ(kv.at("wind.shear_velocity"), "1.2");
   EXPECT_EQ(kv.at("contact.dashpot_direction"), "\"full-velocity\"");
   EXPECT_EQ(kv.size(), app::config_keys().size());
@@ -44,17 +44,17 @@ TEST(ReproduceFolder, TomlKeyValuesReadsWhatToTomlWrites) {
 
 TEST(ReproduceFolder, AnEmptyOrMatchingFolderIsWritten) {
   const auto dir = fresh_folder("reproduce_folder_same");
-  EXPECT_NO_THROW(app::check_results_folder(dir / "new", identity_of("quick", 0.25, 3), false));
-  EXPECT_NO_THROW(app::check_results_folder(dir, identity_of("quick", 0.25, 3), false));
+  EXPECT_NO_THROW(app::check_results_folder(dir / "new", identity_of("quick", 0.25, 3), {}, false));
+  EXPECT_NO_THROW(app::check_results_folder(dir, identity_of("quick", 0.25, 3), {}, false));
   write_fits(dir, identity_of("quick", 0.25, 3), 0.25);
-  EXPECT_NO_THROW(app::check_results_folder(dir, identity_of("quick", 0.25, 3), false));
+  EXPECT_NO_THROW(app::check_results_folder(dir, identity_of("quick", 0.25, 3), {}, false));
 }
 
 TEST(ReproduceFolder, ResultsOfAnotherPresetAreNotOverwrittenWithoutForce) {
   const auto dir = fresh_folder("reproduce_folder_full");
   write_fits(dir, identity_of("full", 3.0, 15), 3.0);
   try {
-    app::check_results_folder(dir, identity_of("quick", 0.25, 3), false);
+    app::check_results_folder(dir, identity_of("quick", 0.25, 3), {}, false);
     FAIL() << "a quick run was allowed to write over full results";
   } catch (const std::runtime_error& e) {
     const std::string m = e.what();
@@ -63,5 +63,29 @@ TEST(ReproduceFolder, ResultsOfAnotherPresetAreNotOverwrittenWithoutForce) {
     EXPECT_NE(m.find("time.end_time = 3.0 (this run: 0.25)"), std::string::npos) << m;
     EXPECT_NE(m.find("--force"), std::string::npos) << m;
   }
-  EXPECT_NO_THROW(app::check_results_folder(dir, identity_of("quick", 0.25, 3), true));
+  // --force moves the whole folder aside, and says where.
+  std::optional<std::filesystem::path> moved;
+  EXPECT_NO_THROW(moved = app::check_results_folder(dir, identity_of("quick", 0.25, 3), {}, true));
+  ASSERT_TRUE(moved.has_value());
+  EXPECT_FALSE(std::filesystem::exists(dir));
+  EXPECT_TRUE(std::filesystem::exists(*moved / "fits.json"));
+  std::filesystem::remove_all(*moved);
+}
+
+TEST(ReproduceFolder, AFileOfAnotherConfigurationIsRefusedByNameEvenWhenFitsJsonMatches) {
+  const auto dir = fresh_folder("reproduce_folder_mixed");
+  write_fits(dir, identity_of("quick", 0.25, 3), 0.25);
+  const std::vector<std::string> files{"q/runs/ustar_1.20/sample_01.h5: made with contact.restitution = 0.8 (this run: 0.65)"};
+  try {
+    (void)app::check_results_folder(dir, identity_of("quick", 0.25, 3), files, false);
+    FAIL() << "a folder holding a sample of another configuration was accepted";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(files[0]), std::string::npos) << m;
+    EXPECT_NE(m.find("--force"), std::string::npos) << m;
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir / "fits.json"));
+  EXPECT_EQ(app::check_results_folder(dir, identity_of("quick", 0.25, 3), {}, true), std::nullopt)
+      << "--force moved a folder that holds only this run's results";
+  EXPECT_TRUE(std::filesystem::exists(dir / "fits.json"));
 }
