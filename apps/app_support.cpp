@@ -7,6 +7,8 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
 #include <thread>
 #include <fmt/core.h>
 
@@ -78,6 +80,15 @@ void ProgressPrinter::update(double fraction_done, const std::string& text) {
 void ProgressPrinter::finish(const std::string& text) {
   if (terminal_) std::fprintf(stderr, "\r\033[K");
   std::fprintf(stderr, "%s: %s\n", label_.c_str(), text.c_str());
+}
+
+void run_plot_script(const std::string& script, const std::filesystem::path& folder) {
+  const std::string path = std::string(SALTATION_SOURCE_DIR) + "/scripts/" + script;
+  // Debian's interpreter: it has matplotlib and h5py from Debian's packages.
+  const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}'", path, folder.string());
+  if (std::system(cmd.c_str()) != 0)
+    throw std::runtime_error(fmt::format("plotting failed: {} (are python3-matplotlib and python3-h5py "
+                                         "installed? bash ci/install-deps.sh)", cmd));
 }
 
 }  // namespace saltation::app

@@ -2,6 +2,7 @@
 // What several commands share: provenance of this build, Ctrl-C / SIGTERM handling, and
 // progress lines (a live line on a terminal, plain periodic log lines otherwise).
 #include <atomic>
+#include <filesystem>
 #include <string>
 
 #include "sim/config.hpp"
@@ -25,6 +26,11 @@ void set_command_line(int argc, char** argv);
 /// Installs SIGINT/SIGTERM handlers that set the returned flag (the run then checkpoints
 /// at its next sample and exits cleanly). A second signal kills the process as usual.
 [[nodiscard]] const std::atomic<bool>& install_stop_handlers();
+
+/// Runs scripts/<script> of the source tree on `folder` with Debian's /usr/bin/python3 (it
+/// has matplotlib and h5py from Debian's packages); throws std::runtime_error naming the
+/// command and the packages if it fails.
+void run_plot_script(const std::string& script, const std::filesystem::path& folder);
 
 /// Prints progress to stderr: rewrites one line on a terminal, else a line every
 /// `log_interval` seconds.

@@ -52,15 +52,6 @@ struct ReproduceArgs {
   bool force = false;
 };
 
-void run_plots(const std::filesystem::path& folder) {
-  const std::string script = std::string(SALTATION_SOURCE_DIR) + "/scripts/plot_figures.py";
-  // Debian's interpreter: it has matplotlib and h5py from Debian's packages.
-  const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}'", script, folder.string());
-  if (std::system(cmd.c_str()) != 0)
-    throw std::runtime_error(fmt::format("plotting failed: {} (are python3-matplotlib and python3-h5py "
-                                         "installed? bash ci/install-deps.sh)", cmd));
-}
-
 // 2b. Runs the samples still missing (resuming checkpoints), shared among the ranks, and
 // writes the ensemble files (rank 0). Every rank returns the totals over all ranks.
 ensemble::JobsResult simulate_and_reduce(const ensemble::SweepPlan& all, const std::filesystem::path& bed_file,
@@ -305,7 +296,7 @@ void reproduce(const ReproduceArgs& args) {
     reproduction::write_threshold_markdown(md, fits["threshold"]);
     reproduction::write_threshold_csv(folder / "threshold.csv", fits["threshold"]);
   }
-  if (!args.no_plots) run_plots(folder);
+  if (!args.no_plots) app::run_plot_script("plot_figures.py", folder);
   if (!args.no_plots) app::render_reproduction_movie(plan, folder);
   if (args.json) {
     fmt::print("{}\n", fits.dump(2));

@@ -31,14 +31,6 @@ struct StudyArgs {
   bool json = false;
 };
 
-void run_plots(const std::filesystem::path& folder) {
-  const std::string script = std::string(SALTATION_SOURCE_DIR) + "/scripts/plot_study.py";
-  // Debian's interpreter: it has matplotlib from Debian's packages.
-  const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}'", script, folder.string());
-  if (std::system(cmd.c_str()) != 0)
-    throw std::runtime_error(fmt::format("plotting failed: {} (is python3-matplotlib installed? bash ci/install-deps.sh)", cmd));
-}
-
 void study_command(const StudyArgs& args) {
   const study::StudySpec spec = app::load_study(args.file);  // every problem, before anything is written
   for (const auto& name : args.only)
@@ -120,7 +112,7 @@ void study_command(const StudyArgs& args) {
   }
   study::write_study_csv(folder / "study.csv", out);
   study::write_study_markdown(folder / "study.md", out);
-  if (!args.no_plots) run_plots(folder);
+  if (!args.no_plots) app::run_plot_script("plot_study.py", folder);
   if (args.json) {
     fmt::print("{}\n", out.dump(2));
   } else {

@@ -3,38 +3,21 @@
 #include <fmt/core.h>
 
 #include <fstream>
-#include <set>
-#include <sstream>
 #include <stdexcept>
+
+#include "sim/results_folder.hpp"
 
 namespace saltation::study {
 namespace {
 
 using nlohmann::json;
 
-// The "section.key = value" lines of a TOML text as to_toml writes it, comments dropped.
-std::set<std::string> key_lines(const std::string& toml) {
-  std::set<std::string> out;
-  std::istringstream in(toml);
-  std::string line, section;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (line[0] == '[') {
-      section = line.substr(1, line.find(']') - 1);
-      continue;
-    }
-    out.insert(section + "." + line);
-  }
-  return out;
-}
-
+// Every key on which two configuration texts differ (keys on one side only are not
+// differences: a key added by a newer build keeps older results valid, as everywhere).
 std::string text_differences(const std::string& found, const std::string& wanted) {
-  const auto a = key_lines(found), b = key_lines(wanted);
   std::string out;
-  for (const auto& l : a)
-    if (!b.count(l)) out += fmt::format("\n      folder has: {}", l);
-  for (const auto& l : b)
-    if (!a.count(l)) out += fmt::format("\n      study has:  {}", l);
+  for (const auto& d : sim::config_differences(found, wanted))
+    out += fmt::format("\n      {}: the folder has {}, the study file {}", d.key, d.found, d.wanted);
   return out;
 }
 
@@ -70,13 +53,12 @@ std::string record_conflict(const json& found, const StudySpec& spec) {
     const auto olds = old.value("config_tomls", std::vector<std::string>{});
     for (std::size_t i = 0; i < v.config_tomls.size(); ++i) {
       const std::string was = i < olds.size() ? olds[i] : std::string();
-      if (was != v.config_tomls[i])
+      if (const auto d = text_differences(was, v.config_tomls[i]); !d.empty() || was.empty())
         out += fmt::format("\n  - variation \"{}\" at u* = {} m/s: its configuration changed:{}", v.name,
-                           spec.shear_velocities[i], text_differences(was, v.config_tomls[i]));
+                           spec.shear_velocities[i], d);
     }
-    if (old.value("bed_config_toml", std::string()) != v.bed_config_toml)
-      out += fmt::format("\n  - variation \"{}\": its bed's configuration changed:{}", v.name,
-                         text_differences(old.value("bed_config_toml", std::string()), v.bed_config_toml));
+    if (const auto d = text_differences(old.value("bed_config_toml", std::string()), v.bed_config_toml); !d.empty())
+      out += fmt::format("\n  - variation \"{}\": its bed's configuration changed:{}", v.name, d);
   }
   return out.empty() ? out : out.substr(1);
 }

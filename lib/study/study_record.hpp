@@ -22,7 +22,8 @@ inline constexpr int kStudyRecordFormat = 1;
 
 /// "" when `spec` may run in a folder holding `found` (a record as study_record wrote it);
 /// otherwise every difference, one per line, each naming the field or the variation and what
-/// differs (for a changed configuration: the `section.key = value` lines of either side).
+/// differs (for a changed configuration: each `section.key` with both values; keys that only
+/// one side has are not differences, as in sim::config_differences).
 [[nodiscard]] std::string record_conflict(const nlohmann::json& found, const StudySpec& spec);
 
 /// The record to write after a successful check: `found`'s variations that `spec` no longer

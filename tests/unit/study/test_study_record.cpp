@@ -49,8 +49,11 @@ TEST(StudyRecord, AnotherStudyOrAChangedVariationIsRefusedByName) {
   changed.variations[1].config_tomls = {"[contact]\nrestitution = 0.9\n"};
   const auto c = record_conflict(study_record(spec()), changed);
   EXPECT_NE(c.find("variation \"e\""), std::string::npos) << c;
-  EXPECT_NE(c.find("contact.restitution = 0.8"), std::string::npos) << c;
-  EXPECT_NE(c.find("contact.restitution = 0.9"), std::string::npos) << c;
+  EXPECT_NE(c.find("contact.restitution: the folder has 0.8, the study file 0.9"), std::string::npos) << c;
+  // A key that only one side has (added by a newer build) is not a difference.
+  StudySpec newer = spec();
+  newer.variations[1].config_tomls = {"[contact]\nrestitution = 0.8\nnew_key = 1\n"};
+  EXPECT_EQ(record_conflict(study_record(spec()), newer), "");
   StudySpec bed = spec();
   bed.variations[0].bed_config_toml = "[grains]\ndensity = 2000.0\n";
   EXPECT_NE(record_conflict(study_record(spec()), bed).find("bed"), std::string::npos);
