@@ -10,6 +10,8 @@
 #include <thread>
 #include <fmt/core.h>
 
+#include <CLI/CLI.hpp>
+
 #include "config_file.hpp"
 
 namespace saltation::app {
@@ -50,13 +52,56 @@ sim::Provenance make_provenance(const sim::SimulationConfig& config) {
                          .compile_flags = SALTATION_COMPILE_FLAGS,
                          .command_line = g_command_line,
                          .start_time = sim::utc_now(),
-                         .end_time = ""};
+                         .end_time = "",
+                         .resumed_from = {}};
 }
 
 const std::atomic<bool>& install_stop_handlers() {
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
   return g_stop;
+}
+
+namespace {
+TestSignal parse_test_signal(const std::string& text, bool with_job) {
+  const auto fail = [&] {
+    throw CLI::ValidationError("--test-signal", "'" + text + "': expected SIGNAL@TIME" +
+                                                    (with_job ? "[:JOB]" : "") +
+                                                    " with SIGNAL one of INT, TERM, KILL, TIME > 0 [s]" +
+                                                    (with_job ? ", JOB >= 1" : ""));
+  };
+  const auto at = text.find('@');
+  if (at == std::string::npos) fail();
+  const std::string name = text.substr(0, at);
+  TestSignal out;
+  out.at.signal = name == "INT" ? SIGINT : name == "TERM" ? SIGTERM : name == "KILL" ? SIGKILL : 0;
+  const auto colon = text.find(':', at);
+  if (colon != std::string::npos && !with_job) fail();
+  try {
+    std::size_t used = 0;
+    const std::string time = text.substr(at + 1, colon == std::string::npos ? std::string::npos : colon - at - 1);
+    out.at.time = std::stod(time, &used);
+    if (used != time.size()) fail();
+    if (colon != std::string::npos) {
+      const std::string job = text.substr(colon + 1);
+      const long n = std::stol(job, &used);
+      if (used != job.size() || n < 1) fail();
+      out.job = static_cast<std::size_t>(n);
+    }
+  } catch (const std::logic_error&) {  // stod/stol: not a number, or out of range
+    fail();
+  }
+  if (out.at.signal == 0 || !(out.at.time > 0.0)) fail();
+  return out;
+}
+}  // namespace
+
+void add_test_signal_option(CLI::App& command, TestSignal& into, bool with_job) {
+  command
+      .add_option_function<std::string>(
+          "--test-signal", [&into, with_job](const std::string& text) { into = parse_test_signal(text, with_job); },
+          "Tests only: the run sends SIGNAL (INT, TERM, KILL) to itself after the step that reaches TIME [s]")
+      ->group("");  // hidden from --help
 }
 
 ProgressPrinter::ProgressPrinter(std::string label, double log_interval_seconds)

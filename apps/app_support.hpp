@@ -5,7 +5,12 @@
 #include <string>
 
 #include "sim/config.hpp"
+#include "sim/run.hpp"
 #include "sim/run_files.hpp"
+
+namespace CLI {
+class App;
+}
 
 namespace saltation::app {
 
@@ -25,6 +30,16 @@ void set_command_line(int argc, char** argv);
 /// Installs SIGINT/SIGTERM handlers that set the returned flag (the run then checkpoints
 /// at its next sample and exits cleanly). A second signal kills the process as usual.
 [[nodiscard]] const std::atomic<bool>& install_stop_handlers();
+
+/// The hidden option `--test-signal SIGNAL@TIME[:JOB]` of `run` and `reproduce`, for tests
+/// that interrupt a run at a fixed step (issue 28 §3): SIGNAL is INT, TERM or KILL, TIME the
+/// simulated time [s] of sim::SignalAtTime, JOB (reproduce only, default 1) the
+/// ensemble::JobsOptions::signal_job of the sweep's samples on this process.
+struct TestSignal {
+  sim::SignalAtTime at;  ///< signal 0: the option was not given
+  std::size_t job = 1;
+};
+void add_test_signal_option(CLI::App& command, TestSignal& into, bool with_job);
 
 /// Prints progress to stderr: rewrites one line on a terminal, else a line every
 /// `log_interval` seconds.

@@ -49,6 +49,7 @@ struct ReproduceArgs {
   bool analysis_only = false;
   bool json = false;
   bool force = false;
+  app::TestSignal test_signal;  // hidden, tests only: a sweep sample signals itself
 };
 
 void run_plots(const std::filesystem::path& folder) {
@@ -64,7 +65,7 @@ void run_plots(const std::filesystem::path& folder) {
 // writes the ensemble files (rank 0). Every rank returns the totals over all ranks.
 ensemble::JobsResult simulate_and_reduce(const ensemble::SweepPlan& all, const std::filesystem::path& bed_file,
                                          int threads, std::chrono::steady_clock::time_point wall_start,
-                                         ensemble::Communicator& comm) {
+                                         ensemble::Communicator& comm, const app::TestSignal& test_signal) {
   auto provenance_of = [](const sim::SimulationConfig& c) { return app::make_provenance(c); };
   const sim::PreparedBed bed = sim::load_bed(bed_file);
   const auto jobs = ensemble::sweep_jobs(all, provenance_of);
@@ -75,6 +76,10 @@ ensemble::JobsResult simulate_and_reduce(const ensemble::SweepPlan& all, const s
   ensemble::JobsOptions options;
   options.threads = threads;
   options.stop_requested = &app::install_stop_handlers();
+  if (test_signal.at.signal != 0) {
+    options.signal_job = test_signal.job;
+    options.signal_at = test_signal.at;
+  }
   if (comm.rank() == 0)
     options.progress = [&](const ensemble::JobsProgress& p) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -198,7 +203,7 @@ void reproduce(const ReproduceArgs& args) {
       (void)ensemble::open_samples(f);  // names a missing companion before any fit runs
     }
   } else {
-    result = simulate_and_reduce(all, bed_file, threads, wall_start, comm);
+    result = simulate_and_reduce(all, bed_file, threads, wall_start, comm, args.test_signal);
   }
   const analysis::SustainOptions sustain;  // the documented default criterion
   std::optional<ensemble::DescentPlan> descent;
@@ -314,6 +319,7 @@ void register_reproduce(CLI::App& parent) {
                 "sweep options as the run that wrote them)");
   cmd->add_flag("--json", args->json, "Print fits.json instead of the summary");
   cmd->add_flag("--force", args->force, "Write over a folder holding results of another preset or configuration");
+  app::add_test_signal_option(*cmd, args->test_signal, true);
   cmd->callback([args] { reproduce(*args); });
 }
 const saltation::app::CommandRegistration reg{"reproduce", register_reproduce};

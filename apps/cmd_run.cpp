@@ -18,6 +18,7 @@ struct RunArgs {
   std::vector<std::string> overrides;
   bool resume = false;
   bool json = false;
+  saltation::app::TestSignal test_signal;  // hidden
 };
 
 void register_run(CLI::App& parent) {
@@ -29,6 +30,7 @@ void register_run(CLI::App& parent) {
   cmd->add_option("--set", args->overrides, "Override a key, e.g. --set wind.shear_velocity=0.8");
   cmd->add_flag("--resume", args->resume, "Continue from the checkpoint beside the output, if any");
   cmd->add_flag("--json", args->json, "Print the result as JSON");
+  saltation::app::add_test_signal_option(*cmd, args->test_signal, false);
   cmd->callback([args] {
     using namespace saltation;
     const sim::SimulationConfig config = app::config_from(args->config, args->overrides);
@@ -38,6 +40,7 @@ void register_run(CLI::App& parent) {
     options.resume = args->resume;
     options.stop_requested = &app::install_stop_handlers();
     options.provenance = app::make_provenance(config);
+    options.signal_at = args->test_signal.at;
     app::ProgressPrinter progress("run");
     std::optional<double> resumed_from;
     options.resumed = [&](double time) {

@@ -50,6 +50,7 @@ JobsResult run_jobs(const std::vector<Job>& jobs, const sim::PreparedBed& bed, c
       run.resume = true;
       run.stop_requested = options.stop_requested;
       run.provenance = job.provenance;
+      if (t + 1 == options.signal_job) run.signal_at = options.signal_at;
       run.progress = [&, k](const sim::RunProgress& p) {
         const std::lock_guard lock(mutex);
         done_fraction[k] = p.time / p.end_time;

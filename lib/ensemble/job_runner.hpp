@@ -10,6 +10,7 @@
 
 #include "sim/bed_preparation.hpp"
 #include "sim/config.hpp"
+#include "sim/run.hpp"
 #include "sim/run_files.hpp"
 
 namespace saltation::ensemble {
@@ -35,6 +36,10 @@ struct JobsOptions {
   int threads = 1;                          ///< worker threads (>= 1)
   const std::atomic<bool>* stop_requested = nullptr;
   std::function<void(const JobsProgress&)> progress;  ///< called from worker threads, serialised
+  /// Tests only (issue 28 §3): the `signal_job`-th job this call starts (1-based; jobs start
+  /// in a fixed order, whatever the threads) runs with sim::RunOptions::signal_at; 0: none.
+  std::size_t signal_job = 0;
+  sim::SignalAtTime signal_at;
 };
 
 struct JobsResult {

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <fmt/core.h>
 #include <stdexcept>
 
@@ -24,6 +25,8 @@ RunOutcome run_from(const SimulationConfig& config, const RunOptions& options,
   const auto checkpoint = checkpoint_path(options);
   Recorder recorder(config);
   std::unique_ptr<Simulation> sim;
+  Provenance provenance = options.provenance;  // of the checkpoints and the output
+  provenance.resumed_from.clear();
   if (options.resume && std::filesystem::exists(checkpoint)) {
     Checkpoint c = load_checkpoint(checkpoint);
     if (c.config_toml != options.provenance.config_toml) {
@@ -36,6 +39,9 @@ RunOutcome run_from(const SimulationConfig& config, const RunOptions& options,
     recorder.series() = std::move(c.series);
     recorder.profiles() = std::move(c.profiles);
     recorder.snapshots() = std::move(c.snapshots);
+    // Where this run starts, as the files record it (tests compare it with the checkpoint's).
+    provenance.resumed_from = std::move(c.resumed_from);
+    provenance.resumed_from.push_back(sim->time());
     if (options.resumed) options.resumed(sim->time());
   } else {
     sim = std::make_unique<Simulation>(config, initial_state(), Forcing::Wind);
@@ -53,7 +59,15 @@ RunOutcome run_from(const SimulationConfig& config, const RunOptions& options,
   auto last_report = wall_start;
   const std::uint64_t first_step = sim->step_count();
 
+  // Raised in this thread, so that a handler has run (and set stop_requested) before the
+  // next step: the stop is at the next sample whatever the other threads do.
+  bool signal_due = options.signal_at.signal != 0;
+
   while (sim->step_count() < end_step) {
+    if (signal_due && sim->time() >= options.signal_at.time) {  // after the step that reached it
+      signal_due = false;
+      std::raise(options.signal_at.signal);
+    }
     sim->step();
     const std::uint64_t s = sim->step_count();
     if (!schedule.samples_at(s)) continue;
@@ -62,7 +76,7 @@ RunOutcome run_from(const SimulationConfig& config, const RunOptions& options,
     if (schedule.snapshots_at(s)) recorder.sample_snapshot(*sim);
     const bool stop = options.stop_requested && options.stop_requested->load();
     if (stop || schedule.checkpoints_at(s)) {
-      save_checkpoint(checkpoint, *sim, recorder, options.provenance);
+      save_checkpoint(checkpoint, *sim, recorder, provenance);
       if (options.checkpointed) options.checkpointed(sim->time());
     }
     if (stop) return RunOutcome::Interrupted;
@@ -77,7 +91,6 @@ RunOutcome run_from(const SimulationConfig& config, const RunOptions& options,
                                    .grains = sim->state().size()});
     }
   }
-  Provenance provenance = options.provenance;
   provenance.end_time = utc_now();
   write_run_output(options.output, *sim, recorder, provenance);
   std::filesystem::remove(checkpoint);

@@ -17,6 +17,18 @@ struct RunProgress {
   std::size_t grains = 0;        ///< [-]
 };
 
+/// A test's interruption at a fixed step, whatever the machine's speed (issue 28 §3): once
+/// the first step that reaches `time` has been taken (with its sample, profile, snapshot and
+/// checkpoint, if due), and before the next, the run raises `signal` in its own thread, as a
+/// user, Slurm or a lost node would send it (a run that starts at or past `time` raises it at
+/// once). SIGINT and SIGTERM reach the program's handlers, which set `stop_requested`: the run
+/// then stops at its next sample; SIGKILL ends the process there and then, leaving the
+/// checkpoints taken so far. The step is fixed by the configuration alone.
+struct SignalAtTime {
+  int signal = 0;     ///< 0: none
+  double time = 0.0;  ///< simulated time [s]
+};
+
 struct RunOptions {
   std::filesystem::path output;      ///< the run's HDF5 output (written at the end)
   std::filesystem::path checkpoint;  ///< empty: output with ".checkpoint.h5" appended
@@ -25,6 +37,9 @@ struct RunOptions {
   std::function<void(const RunProgress&)> progress;   ///< called about once a wall second
   std::function<void(double time)> resumed;       ///< called once with the checkpoint's time [s]
   std::function<void(double time)> checkpointed;  ///< called after each checkpoint is on disk [s]
+  SignalAtTime signal_at;                         ///< tests only
+  /// The run's own; its `resumed_from` is ignored (a resumed run takes the checkpoint's and
+  /// adds the time it resumed from).
   Provenance provenance;
 };
 

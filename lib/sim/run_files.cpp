@@ -178,6 +178,7 @@ void write_provenance(io::H5File& f, const Provenance& p) {
   f.set_attribute("/provenance", "command_line", p.command_line);
   f.set_attribute("/provenance", "start_time", p.start_time);
   f.set_attribute("/provenance", "end_time", p.end_time);
+  if (!p.resumed_from.empty()) f.write("/provenance/resumed_from", p.resumed_from, "s");
 }
 
 std::string utc_now() {
@@ -276,6 +277,7 @@ Checkpoint load_checkpoint(const std::filesystem::path& path) {
   c.profiles = read_profiles(f);
   c.snapshots = read_snapshots(f);
   c.config_toml = f.read_string("/provenance/config");
+  if (f.exists("/provenance/resumed_from")) c.resumed_from = f.read_vector("/provenance/resumed_from");
   return c;
 }
 

@@ -4,6 +4,7 @@
 // renamed into place (io::H5File), so a crash never leaves a half-written file.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/particle_state.hpp"
 #include "sim/bed_preparation.hpp"
@@ -23,6 +24,10 @@ struct Provenance {
   std::string command_line;
   std::string start_time;    ///< ISO 8601, UTC
   std::string end_time;      ///< ISO 8601, UTC (empty while running)
+  /// A run's and its checkpoint's: the simulated times [s] the run was resumed from, one
+  /// per resume, in order (/provenance/resumed_from; empty, and not written, for a run that
+  /// was never resumed).
+  std::vector<double> resumed_from;
 };
 
 /// Current UTC time as ISO 8601.
@@ -40,6 +45,7 @@ struct Checkpoint {
   ProfileSeries profiles;
   std::vector<Snapshot> snapshots;
   std::string config_toml;
+  std::vector<double> resumed_from;  ///< the resumes before it (Provenance::resumed_from)
 };
 
 void save_checkpoint(const std::filesystem::path& path, const Simulation& sim, const Recorder& recorder,

@@ -46,6 +46,14 @@ add_test(NAME integration.signal_and_resume
                  ${CMAKE_BINARY_DIR}/signal-and-resume)
 set_tests_properties(integration.signal_and_resume PROPERTIES LABELS "integration;slow" TIMEOUT 600)
 
+# `reproduce` stopped by SIGTERM (Slurm's --signal=TERM) and rerun: the finished sample kept,
+# the other resumed from the signal's checkpoint, the folder bit-identical to an uninterrupted
+# run's outside /provenance (issue 28).
+add_test(NAME integration.reproduce_signal_and_resume
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_reproduce_signal_and_resume.sh $<TARGET_FILE:saltation>
+                 ${CMAKE_BINARY_DIR}/reproduce-signal-and-resume)
+set_tests_properties(integration.reproduce_signal_and_resume PROPERTIES LABELS "integration;slow" TIMEOUT 600)
+
 # Every subcommand with its documented exit status (issue 17).
 add_test(NAME integration.cli_smoke
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_smoke.sh $<TARGET_FILE:saltation>

@@ -96,20 +96,25 @@ mv "$companion.away" "$companion"
 echo "analysis alone: refits from the ensemble files, and names a missing companion"
 
 # Checkpoints: a run of a sample's own configuration, longer than one checkpoint interval,
-# must leave a checkpoint beside its output while it runs (removed when it completes).
+# must leave a checkpoint beside its output while it runs, at that interval. It is killed at a
+# fixed step, 1.5 intervals in, whatever the machine's speed (issue 28 §3: the hidden
+# `--test-signal KILL@T` makes it SIGKILL itself after the step that reaches T), so the
+# checkpoint found is the periodic one: nothing else writes one under SIGKILL.
 sample=$(ls "$out"/runs/*/sample_*.h5 | head -1)
 /usr/bin/python3 -c 'import h5py,sys; print(h5py.File(sys.argv[1],"r")["provenance/config"][()].decode())' "$sample" > "$out/sample.toml"
-interval=$(/usr/bin/python3 -c 'import tomllib,sys; print(tomllib.load(open(sys.argv[1],"rb"))["time"]["checkpoint_interval"])' "$out/sample.toml")
+read -r interval every < <(/usr/bin/python3 -c 'import tomllib,sys; t=tomllib.load(open(sys.argv[1],"rb"))["time"]; print(t["checkpoint_interval"], t["sample_interval"])' "$out/sample.toml")
 end=$(/usr/bin/python3 -c "print(2.5 * $interval)")
-rm -f "$out/checkpointed.h5" "$out/checkpointed.h5.checkpoint.h5"
-"$bin" run "$out/sample.toml" --set "time.end_time=$end" --bed "$out/bed.h5" -o "$out/checkpointed.h5" > "$out/checkpointed.log" 2>&1 &
-pid=$!
-found=0
-while kill -0 $pid 2> /dev/null; do
-  if [[ -f $out/checkpointed.h5.checkpoint.h5 ]]; then found=1; break; fi
-  sleep 0.2
-done
-kill $pid 2> /dev/null || true  # already ended if no checkpoint appeared
-wait $pid 2> /dev/null || true
-[[ $found -eq 1 ]] || { echo "no checkpoint appeared in a run of $end s with checkpoint_interval = $interval s"; exit 1; }
-echo "checkpoint taken within a run of $end s (interval $interval s)"
+kill_at=$(/usr/bin/python3 -c "print(1.5 * $interval)")
+rm -rf "$out/checkpointed" && mkdir "$out/checkpointed"
+status=0
+"$bin" run "$out/sample.toml" --set "time.end_time=$end" --bed "$out/bed.h5" -o "$out/checkpointed/run.h5" \
+  --test-signal "KILL@$kill_at" > "$out/checkpointed.log" 2>&1 || status=$?
+[[ $status -eq 137 ]] || { echo "the run was not killed at t = $kill_at s (exit status $status)"; cat "$out/checkpointed.log"; exit 1; }
+/usr/bin/python3 "$(dirname "$0")/resume_checks.py" checkpoints "$out/checkpointed" > "$out/checkpointed.list"
+[[ $(wc -l < "$out/checkpointed.list") -eq 1 ]] ||
+  { echo "no checkpoint in a run of $end s with checkpoint_interval = $interval s, killed at $kill_at s"; exit 1; }
+at=$(awk '{print $2}' "$out/checkpointed.list")
+# Checkpoints are taken at sample steps nearest the interval: within half a sample of it.
+awk -v t="$at" -v i="$interval" -v s="$every" 'BEGIN { d = t - i; exit !(d <= s / 2 && -d <= s / 2) }' ||
+  { echo "the checkpoint is at t = $at s, not at the interval $interval s"; exit 1; }
+echo "checkpoint taken at t = $at s in a run of $end s (interval $interval s)"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Two results folders of `saltation reproduce` hold the same results, bit for bit: the same
 # HDF5 files (bed, every sample, every ensemble; `saltation diff` exact, which ignores only
-# the provenance's times and host), fits.json apart from its run_info (wall time, threads,
+# the provenance's times and host, and h5diff exact outside /provenance), fits.json apart from its run_info (wall time, threads,
 # ranks, command), summary.csv, summary.md apart from its "Produced by" line, and the
 # figures if both folders have them.
 #   compare_reproductions.sh <saltation binary> <folder A> <reference folder B>
@@ -16,6 +16,9 @@ fi
 n=0
 while read -r f; do
   "$bin" diff "$a/$f" "$b/$f" --brief > /dev/null || { echo "differs: $f"; "$bin" diff "$a/$f" "$b/$f" --brief; exit 1; }
+  # And by a reader that is not the program's: HDF5's own h5diff, exact, outside /provenance.
+  h5diff --exclude-path /provenance "$a/$f" "$b/$f" > /dev/null ||
+    { echo "h5diff: differs outside /provenance: $f"; h5diff --exclude-path /provenance "$a/$f" "$b/$f" | head -40; exit 1; }
   n=$((n + 1))
 done < <(list "$a")
 [[ $n -gt 0 ]] || { echo "no HDF5 files in $a"; exit 1; }

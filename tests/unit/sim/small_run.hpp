@@ -7,8 +7,10 @@
 #include <atomic>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "io/file_diff.hpp"
+#include "io/h5_file.hpp"
 #include "sim/bed_preparation.hpp"
 #include "sim/run.hpp"
 #include "../small_box.hpp"
@@ -67,19 +69,59 @@ inline std::vector<std::string> differing_datasets(const std::filesystem::path& 
   return out;
 }
 
-// Runs `c` from `bed` whole, and again interrupted at its first sample and resumed, in `dir`;
-// returns the datasets in which the two outputs differ (empty: resume is bit-identical).
-inline std::vector<std::string> resumed_run_differences(const sim::SimulationConfig& c,
-                                                        const sim::PreparedBed& bed,
-                                                        const std::filesystem::path& dir) {
-  sim::RunOptions whole;
-  whole.output = dir / "whole.h5";
-  whole.provenance = provenance_for("resume");
+// The simulated time [s] of a checkpoint, as its file holds it (/checkpoint/time).
+inline double checkpoint_time(const std::filesystem::path& checkpoint) {
+  return io::H5File::open_read(checkpoint).attribute_double("/checkpoint", "time");
+}
+
+// The times a run output records that it was resumed from (/provenance/resumed_from, in
+// order); empty for a run that was never resumed.
+inline std::vector<double> resumed_from(const std::filesystem::path& output) {
+  const auto f = io::H5File::open_read(output);
+  return f.exists("/provenance/resumed_from") ? f.read_vector("/provenance/resumed_from") : std::vector<double>{};
+}
+
+// A run interrupted at its first sample and resumed, against the same run uninterrupted.
+struct ResumeComparison {
+  std::filesystem::path whole, resumed;       // the two outputs
+  double checkpoint_time = -1.0;              // of the checkpoint found before the resume; -1: none
+  std::vector<double> resumed_from;           // what the resumed output records
+  std::vector<std::string> differing;         // datasets and attributes that differ (provenance aside)
+};
+
+// Runs `c` from `bed` whole, and again interrupted at its first sample and resumed, in `dir`.
+// A deterministic run restarted from t = 0 writes the same bytes, so the caller checks
+// `resumed_from` against `checkpoint_time` too: that is what shows the checkpoint was used.
+inline ResumeComparison resume_and_compare(const sim::SimulationConfig& c, const sim::PreparedBed& bed,
+                                           const std::filesystem::path& dir) {
+  ResumeComparison r;
+  sim::RunOptions whole = run_into(dir / "whole.h5", "resume");
   EXPECT_EQ(sim::run_sample(c, bed, whole), sim::RunOutcome::Completed);
   sim::RunOptions part = interrupted_run(c, bed, dir / "resumed.h5", "resume");
+  EXPECT_FALSE(std::filesystem::exists(part.output)) << "an interrupted run wrote its output";
+  const auto checkpoint = sim::checkpoint_path(part);
+  if (std::filesystem::exists(checkpoint)) r.checkpoint_time = checkpoint_time(checkpoint);
+  else ADD_FAILURE() << "the interrupted run left no checkpoint";
   part.resume = true;
   EXPECT_EQ(sim::run_sample(c, bed, part), sim::RunOutcome::Completed);
-  return differing_datasets(part.output, whole.output);
+  EXPECT_FALSE(std::filesystem::exists(checkpoint)) << "the checkpoint outlived the completed run";
+  r.whole = whole.output;
+  r.resumed = part.output;
+  r.resumed_from = resumed_from(part.output);
+  r.differing = differing_datasets(part.output, whole.output);
+  return r;
+}
+
+// The resume started from the checkpoint (a run restarted from t = 0 would write the same
+// bytes, so the bytes alone cannot show it) and wrote exactly what the uninterrupted run
+// wrote: series, profiles, snapshots, final state.
+inline void expect_resumed_from_checkpoint_exactly(const ResumeComparison& r) {
+  EXPECT_GT(r.checkpoint_time, 0.0);
+  EXPECT_EQ(r.resumed_from, std::vector<double>{r.checkpoint_time})
+      << "the resumed run does not record that it started from the checkpoint's time";
+  std::string names;
+  for (const auto& n : r.differing) names += " " + n;
+  EXPECT_TRUE(r.differing.empty()) << r.differing.size() << " datasets differ:" << names;
 }
 
 }  // namespace saltation::test

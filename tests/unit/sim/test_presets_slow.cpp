@@ -39,7 +39,7 @@ void check_preset(sim::GeometryPreset preset) {
   EXPECT_GT(h, volume / (footprint * kClosePacking) - 3.0);
 
   const auto dir = test::temp_dir();
-  EXPECT_TRUE(test::resumed_run_differences(c, bed, dir).empty());
+  test::expect_resumed_from_checkpoint_exactly(test::resume_and_compare(c, bed, dir));
   std::filesystem::remove_all(dir);
 }
 }  // namespace

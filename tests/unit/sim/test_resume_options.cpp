@@ -1,6 +1,6 @@
 // Resume is bit-identical under every option that changes the dynamics (issue 17): for each
 // row of the option table, a short run interrupted at its first sample and resumed must
-// write exactly the file an uninterrupted run writes.
+// start from the checkpoint's time and write exactly the file an uninterrupted run writes.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -57,6 +57,8 @@ std::vector<OptionCase> option_table() {
       {"BedHeightGeometric",
        [](SimulationConfig& c) { c.bed_height.definition = wind::BedHeightDefinition::Geometric; }},
       {"BottomLayerFixed", [](SimulationConfig& c) { c.run.bottom_layer = sim::BottomLayer::Fixed; }},
+      // Every sample: one snapshot is taken at the interruption's step itself, in the checkpoint.
+      {"SnapshotInterval", [](SimulationConfig& c) { c.time.snapshot_interval = 0.005; }},
   };
 }
 
@@ -74,10 +76,7 @@ TEST_P(ResumeUnderOption, ResumedRunIsBitIdenticalToUninterrupted) {
   const auto bed = sim::prepare_bed(c);
   const auto dir = test::temp_dir();
 
-  const auto differing = test::resumed_run_differences(c, bed, dir);
-  std::string names;
-  for (const auto& n : differing) names += " " + n;
-  EXPECT_TRUE(differing.empty()) << differing.size() << " datasets differ:" << names;
+  test::expect_resumed_from_checkpoint_exactly(test::resume_and_compare(c, bed, dir));
   std::filesystem::remove_all(dir);
 }
 

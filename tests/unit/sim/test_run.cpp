@@ -62,28 +62,64 @@ TEST(Run, BedPreparationIsDeterministicAndSettled) {
 }
 
 TEST(Run, ResumedRunIsBitIdenticalToUninterrupted) {
+  auto c = small_config();
+  c.time.snapshot_interval = 0.01;  // snapshots at 0, 10 and 20 ms: before and after the interruption (5 ms)
+  const auto bed = sim::prepare_bed(c);
+  const auto dir = temp_dir();
+  const auto r = test::resume_and_compare(c, bed, dir);
+  test::expect_resumed_from_checkpoint_exactly(r);
+  // Not vacuous: every kind of record continues past the checkpoint (the comparison covers
+  // /timeseries, /profiles, /snapshots and /final_state).
+  const auto a = io::H5File::open_read(r.whole);
+  EXPECT_GT(a.read_vector("/timeseries/time").size(), 3u);
+  EXPECT_GT(a.read_vector("/profiles/time").size(), 2u);
+  EXPECT_GT(a.read_vector("/profiles/time").back(), r.checkpoint_time);
+  EXPECT_EQ(a.list("/snapshots").size(), 3u);
+  EXPECT_TRUE(test::resumed_from(r.whole).empty());  // an uninterrupted run records no resume
+  std::filesystem::remove_all(dir);
+}
+
+namespace {
+// Adds `delta` to element `index` of a 1-D or 2-D float dataset of an existing file.
+void add_to_element(const std::filesystem::path& file, const std::string& dataset, std::size_t index, double delta) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t d = H5Dopen2(f, dataset.c_str(), H5P_DEFAULT);
+  ASSERT_GE(d, 0);
+  const hid_t space = H5Dget_space(d);
+  const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space));
+  ASSERT_LT(index, n);
+  std::vector<double> values(n);
+  EXPECT_GE(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), 0);
+  values[index] += delta;
+  EXPECT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), 0);
+  H5Sclose(space);
+  H5Dclose(d);
+  H5Fclose(f);
+}
+}  // namespace
+
+// The bytes of a resumed run cannot show that it read the checkpoint (a run restarted from
+// t = 0 writes the same ones), so change the checkpoint: what the resumed run writes must
+// carry the change, in the series recorded before the checkpoint and in the state after it.
+TEST(Run, ResumeContinuesFromWhatTheCheckpointHolds) {
   const auto c = small_config();
   const auto bed = sim::prepare_bed(c);
   const auto dir = temp_dir();
-
   sim::RunOptions whole = run_into(dir / "whole.h5", "a");
   ASSERT_EQ(sim::run_sample(c, bed, whole), sim::RunOutcome::Completed);
-
   sim::RunOptions part = interrupted_run(c, bed, dir / "resumed.h5", "a");
-  EXPECT_FALSE(std::filesystem::exists(part.output));
-  EXPECT_TRUE(std::filesystem::exists(sim::checkpoint_path(part)));
+  const auto checkpoint = sim::checkpoint_path(part);
+  ASSERT_TRUE(std::filesystem::exists(checkpoint));
+  add_to_element(checkpoint, "/timeseries/M", 0, 1.0);  // the first sample, t = 0
+  // The first launched grain (rows are grains, after the bed's), 1 cm/s faster along x.
+  add_to_element(checkpoint, "/checkpoint/state/velocity", 3 * bed.state.size(), 0.01);
   part.resume = true;
   ASSERT_EQ(sim::run_sample(c, bed, part), sim::RunOutcome::Completed);
-  EXPECT_FALSE(std::filesystem::exists(sim::checkpoint_path(part)));
-
   const auto a = io::H5File::open_read(whole.output);
   const auto b = io::H5File::open_read(part.output);
-  for (const auto& name : a.list("/timeseries")) {
-    EXPECT_EQ(a.read_vector("/timeseries/" + name), b.read_vector("/timeseries/" + name)) << name;
-  }
-  EXPECT_EQ(a.read_matrix("/final_state/position"), b.read_matrix("/final_state/position"));
-  EXPECT_EQ(a.read_matrix("/final_state/velocity"), b.read_matrix("/final_state/velocity"));
-  EXPECT_GT(a.read_vector("/timeseries/time").size(), 3u);
+  EXPECT_EQ(b.read_vector("/timeseries/M")[0], a.read_vector("/timeseries/M")[0] + 1.0);
+  EXPECT_NE(b.read_matrix("/final_state/position"), a.read_matrix("/final_state/position"));
   std::filesystem::remove_all(dir);
 }
 
@@ -283,7 +319,8 @@ TEST(Run, TheRunFileHoldsTheDocumentedProvenance) {
                                    .git_commit = "0123abc-dirty", .compiler = "gcc 99",
                                    .build_type = "Release", .compile_flags = "-O2",
                                    .command_line = "saltation run x.toml",
-                                   .start_time = "2026-01-02T03:04:05Z", .end_time = ""};
+                                   .start_time = "2026-01-02T03:04:05Z", .end_time = "",
+                                   .resumed_from = {}};
   ASSERT_EQ(sim::run_sample(c, bed, run), sim::RunOutcome::Completed);
   const auto f = io::H5File::open_read(run.output);
   EXPECT_EQ(f.read_string("/provenance/config"), "[run]\nseed = 5\n");

@@ -4,11 +4,13 @@
 
 #include <atomic>
 #include <filesystem>
+#include <vector>
 
 #include "io/h5_file.hpp"
 #include "sim/bed_preparation.hpp"
 #include "sim/run.hpp"
 #include "../small_box.hpp"
+#include "small_run.hpp"
 
 using namespace saltation;
 
@@ -78,14 +80,16 @@ TEST(RunFromState, ResumedContinuationIsBitIdenticalToAnUninterruptedOne) {
   auto part = options_for(fx.dir / "part.h5", "child");
   part.stop_requested = &stop;
   ASSERT_EQ(sim::run_from_state(c, start, part), sim::RunOutcome::Interrupted);
+  ASSERT_TRUE(std::filesystem::exists(sim::checkpoint_path(part)));
+  const double checkpoint_time = test::checkpoint_time(sim::checkpoint_path(part));
   part.stop_requested = nullptr;
   part.resume = true;
   ASSERT_EQ(sim::run_from_state(c, start, part), sim::RunOutcome::Completed);
-  const auto a = io::H5File::open_read(whole.output);
-  const auto b = io::H5File::open_read(part.output);
-  for (const auto& name : a.list("/timeseries"))
-    EXPECT_EQ(a.read_vector("/timeseries/" + name), b.read_vector("/timeseries/" + name)) << name;
-  EXPECT_EQ(a.read_matrix("/final_state/position"), b.read_matrix("/final_state/position"));
+  // From the checkpoint (a continuation restarted at t = 0 would write the same bytes), and
+  // every dataset as the uninterrupted one's.
+  EXPECT_EQ(test::resumed_from(part.output), std::vector<double>{checkpoint_time});
+  EXPECT_GT(checkpoint_time, 0.0);
+  EXPECT_TRUE(test::differing_datasets(part.output, whole.output).empty());
 }
 
 TEST(RunFromState, ABedFileIsNotARunOutputAndAnEmptyStateIsRefused) {
