@@ -9,8 +9,8 @@
 # Deterministic (issue 28 §3): one thread runs the two samples in order, and the second sends
 # SIGTERM to its own process after the step that reaches 25 ms (the hidden
 # `--test-signal TERM@0.025:2`); the program's handler takes it as it takes Slurm's. Small:
-# the tests' small bed, one u*, two samples of 50 ms, periodic checkpoints every 10 ms, so
-# that the signal's checkpoint (30 ms) is not the last periodic one (20 ms).
+# the tests' small bed, one u*, two samples of 50 ms, periodic checkpoints every 20 ms, so
+# that the signal's checkpoint (30 ms) is not a periodic one (20 and 40 ms).
 #   check_reproduce_signal_and_resume.sh <saltation binary> <scratch folder>
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -19,7 +19,7 @@ dir=$2
 rm -rf "$dir" && mkdir -p "$dir" && cd "$dir"
 source "$here/small_bed_args.sh"
 opts=(--preset quick "${small[@]}" --shear-velocities 1.2 --samples 2 --end-time 0.05
-      --set time.checkpoint_interval=0.01 --no-dt-check --no-descent --no-plots --threads 1)
+      --set time.checkpoint_interval=0.02 --no-dt-check --no-descent --no-plots --threads 1)
 "$bin" reproduce "${opts[@]}" --out whole > whole.log 2>&1 || { tail -30 whole.log; exit 1; }
 
 status=0

@@ -1,7 +1,10 @@
 // An ensemble is the same bits for 1, 2 and 3 worker threads: every sample file and the
-// reduced ensemble file (each sample is one single-threaded run; the reduction is ordered).
+// reduced ensemble file (each sample is one single-threaded run; the reduction is ordered);
+// and the test hook that interrupts the n-th job does so at the same step for any threads.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <csignal>
 #include <filesystem>
 
 #include "ensemble/job_runner.hpp"
@@ -57,5 +60,49 @@ TEST(EnsembleThreads, SampleAndEnsembleFilesAreBitIdenticalFor1To3Threads) {
     EXPECT_TRUE(test::differing_datasets(dir / threads / "ensemble.h5", dir / "1" / "ensemble.h5").empty())
         << threads << " threads: ensemble.h5";
   }
+  std::filesystem::remove_all(dir);
+}
+
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void on_interrupt(int) { g_stop = true; }  // as the program's handler (apps/app_support.cpp)
+}  // namespace
+
+// The hook behind `reproduce --test-signal` (issue 28 §3): the second job started raises SIGINT
+// after the step that reaches 2 ms, and the handler's stop takes it at its next sample (5 ms),
+// whatever the threads. With one thread the first job has finished and the third never starts.
+TEST(EnsembleThreads, TheSignalledJobStopsAtTheSameStepForAnyThreads) {
+  const auto dir = test::temp_dir();
+  const auto bed = sim::prepare_bed(test::small_config());
+  std::vector<double> stopped_at;
+  for (const int threads : {1, 2}) {
+    const auto folder = dir / std::to_string(threads);
+    std::filesystem::create_directories(folder);
+    const auto jobs = jobs_in(folder);
+    g_stop = false;
+    const auto previous = std::signal(SIGINT, on_interrupt);
+    ensemble::JobsOptions options;
+    options.threads = threads;
+    options.stop_requested = &g_stop;
+    options.signal_job = 2;
+    options.signal_at = {.signal = SIGINT, .time = 0.002};
+    const auto result = ensemble::run_jobs(jobs, bed, options);
+    std::signal(SIGINT, previous);
+    ASSERT_TRUE(result.errors.empty()) << result.errors.front();
+    EXPECT_TRUE(result.interrupted);
+    EXPECT_FALSE(std::filesystem::exists(jobs[1].output));
+    const auto checkpoint = std::filesystem::path(jobs[1].output.string() + ".checkpoint.h5");
+    ASSERT_TRUE(std::filesystem::exists(checkpoint)) << threads << " threads";
+    stopped_at.push_back(test::checkpoint_time(checkpoint));
+    if (threads == 1) {
+      EXPECT_EQ(result.completed, 1u);
+      EXPECT_TRUE(std::filesystem::exists(jobs[0].output));
+      EXPECT_FALSE(std::filesystem::exists(jobs[2].output));
+      EXPECT_FALSE(std::filesystem::exists(jobs[2].output.string() + ".checkpoint.h5"));
+    }
+  }
+  EXPECT_GT(stopped_at[0], 0.002);
+  EXPECT_LT(stopped_at[0], 0.0051);  // the first sample after the signal
+  EXPECT_EQ(stopped_at[1], stopped_at[0]);
   std::filesystem::remove_all(dir);
 }

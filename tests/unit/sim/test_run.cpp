@@ -119,7 +119,8 @@ TEST(Run, ResumeContinuesFromWhatTheCheckpointHolds) {
   const auto a = io::H5File::open_read(whole.output);
   const auto b = io::H5File::open_read(part.output);
   EXPECT_EQ(b.read_vector("/timeseries/M")[0], a.read_vector("/timeseries/M")[0] + 1.0);
-  EXPECT_NE(b.read_matrix("/final_state/position"), a.read_matrix("/final_state/position"));
+  EXPECT_FALSE(b.read_matrix("/final_state/position") == a.read_matrix("/final_state/position"))
+      << "the resumed run ended where the unchanged run did: it did not continue from the checkpoint's state";
   std::filesystem::remove_all(dir);
 }
 
