@@ -124,6 +124,25 @@ TEST(Run, ResumeContinuesFromWhatTheCheckpointHolds) {
   std::filesystem::remove_all(dir);
 }
 
+// docs/output-format.md: every resume is recorded, in order, through the checkpoints between.
+TEST(Run, ARunResumedTwiceRecordsBothResumes) {
+  const auto c = small_config();
+  const auto bed = sim::prepare_bed(c);
+  const auto dir = temp_dir();
+  sim::RunOptions part = interrupted_run(c, bed, dir / "run.h5", "a");  // stops at 5 ms
+  const double first = test::checkpoint_time(sim::checkpoint_path(part));
+  static std::atomic<bool> stop{true};
+  part.resume = true;
+  part.stop_requested = &stop;  // resumed, and stopped again at its next sample (10 ms)
+  ASSERT_EQ(sim::run_sample(c, bed, part), sim::RunOutcome::Interrupted);
+  const double second = test::checkpoint_time(sim::checkpoint_path(part));
+  EXPECT_GT(second, first);
+  part.stop_requested = nullptr;
+  ASSERT_EQ(sim::run_sample(c, bed, part), sim::RunOutcome::Completed);
+  EXPECT_EQ(test::resumed_from(part.output), (std::vector<double>{first, second}));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Run, ResumeRefusesADifferentConfiguration) {
   const auto c = small_config();
   const auto bed = sim::prepare_bed(c);
