@@ -29,6 +29,7 @@ struct StudyArgs {
   bool analysis_only = false;
   bool no_plots = false;
   bool json = false;
+  app::TestSignal test_signal;  // hidden, tests only: a sample signals itself
 };
 
 void study_command(const StudyArgs& args) {
@@ -61,6 +62,10 @@ void study_command(const StudyArgs& args) {
     options.threads = threads;
     options.only = args.only;
     options.stop_requested = &app::install_stop_handlers();
+    if (args.test_signal.at.signal != 0) {
+      options.signal_job = args.test_signal.job;
+      options.signal_at = args.test_signal.at;
+    }
     options.provenance_of = [](const sim::SimulationConfig& c) { return app::make_provenance(c); };
     options.bed_progress = [&](const std::string& v, double t, double ke) {
       progress.update(0.0, fmt::format("{}: bed, t = {:.3f} s, KE/(N m g d) = {:.2e}", v, t, ke));
@@ -137,6 +142,7 @@ void register_study(CLI::App& parent) {
   cmd->add_flag("--analysis-only", args->analysis_only, "Skip the runs: analyse the folder's ensemble files");
   cmd->add_flag("--no-plots", args->no_plots, "Do not draw the tornado figures");
   cmd->add_flag("--json", args->json, "Print study.json instead of the tables");
+  app::add_test_signal_option(*cmd, args->test_signal, true);
   cmd->callback([args] { study_command(*args); });
 }
 const saltation::app::CommandRegistration reg{"study", register_study};

@@ -13,6 +13,7 @@
 #include "analysis/plateau.hpp"
 #include "analysis/relaxation.hpp"
 #include "analysis/resampling.hpp"
+#include "analysis/saturation_alternatives.hpp"
 #include "analysis/saturation_fit.hpp"
 #include "analysis/sweep_fits.hpp"
 #include "analysis/transport_sustained.hpp"
@@ -36,7 +37,7 @@ struct QuantityInfo {
   const char* unit;
   const char* label;
 };
-constexpr std::array<QuantityInfo, 11> kQuantities{{
+constexpr std::array<QuantityInfo, 16> kQuantities{{
     {"Q_s", "kg/(m s)", "saturated flux Q_s"},
     {"M_s", "kg/m^2", "saturated mass M_s"},
     {"V_s", "m/s", "saturated velocity V_s"},
@@ -48,6 +49,12 @@ constexpr std::array<QuantityInfo, 11> kQuantities{{
     {"rate_M", "1/s", "relaxation rate of M"},
     {"rate_V", "1/s", "relaxation rate of V"},
     {"rate_M_over_V", "-", "rate of M / rate of V (< 1: M relaxes slower)"},
+    // How L_s is taken from Q(t) (issue 27 §3; analysis/saturation_alternatives.hpp).
+    {"L_s_Vs_t", "m", "L_s with X = V_s t"},
+    {"L_s_mass_balance", "m", "L_s from dM/dt = (Q_s - Q)/L_s"},
+    {"window_t_start", "s", "start of the L_s fit's window"},
+    {"window_t_end", "s", "end of the L_s fit's window"},
+    {"window_share_V_fast", "-", "share of the L_s window with V/V_s > 1.1"},
 }};
 using Headline = std::array<double, kQuantities.size()>;
 
@@ -82,11 +89,18 @@ Headline headline(const analysis::TransportSeries& avg, const FitPlan& plan, dou
       decided->saturation = fit.ok();
       decided->approach = fit.from_above ? analysis::Approach::from_above : analysis::Approach::from_below;
     }
+    const auto v = analysis::mean_velocity(avg);
     if (fit.ok()) {
       h[3] = fit.saturation_length.value;
       h[4] = h[3] * gravity / (h[2] * h[2]);
+      h[13] = fit.window_begin_time;
+      h[14] = fit.window_end_time;
+      h[15] = analysis::window_share_above(fit, v, h[2]);
+      const auto at_vs = analysis::fit_saturation_at_constant_velocity(avg, h[2], fit_options);
+      if (at_vs.ok()) h[11] = at_vs.saturation_length.value;
     }
   }
+  if (const auto mb = analysis::fit_mass_balance(avg); mb.ok) h[12] = mb.length;
   const auto v = analysis::mean_velocity(avg);
   // Where the ensemble has no rate, a replicate's t_10 is all that is wanted: a window no
   // series can fill skips the fit (relaxation_of then stops after the entry time).

@@ -21,6 +21,9 @@
 //  - t_10 of M and of V (entering and staying within 10 % of saturation), their difference
 //    t_10(M) − t_10(V) (> 0: M settles later), the rates λ_M, λ_V and λ_M/λ_V (< 1: M relaxes
 //    slower) (analysis/relaxation.hpp);
+//  - how L_s is taken from Q(t) (issue 27 §3, analysis/saturation_alternatives.hpp): L_s
+//    with X = V_s t, L_s from the mass balance dM/dt = (Q_s − Q)/L_s, the default window's
+//    start and end and its share with V/V_s > 1.1;
 // per u*: the fraction of samples that sustain transport, and the transport base's height
 // [d]; per variation: u_t from the three laws of reproduction/threshold_report.hpp on the u*
 // from the lowest at which every sample sustains transport up to 1 m/s, when there are at

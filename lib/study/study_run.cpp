@@ -107,6 +107,8 @@ StudyRunResult run_study(const StudySpec& spec, const std::filesystem::path& stu
     ensemble::JobsOptions jobs_options;
     jobs_options.threads = options.threads;
     jobs_options.stop_requested = options.stop_requested;
+    jobs_options.signal_job = options.signal_job;
+    jobs_options.signal_at = options.signal_at;
     if (comm.rank() == 0 && options.jobs_progress)
       jobs_options.progress = [&](const ensemble::JobsProgress& p) { options.jobs_progress(var.name, p); };
     const auto r = ensemble::run_jobs_on_ranks(ensemble::sweep_jobs(todo, options.provenance_of), bed, jobs_options, comm);

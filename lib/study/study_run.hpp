@@ -28,6 +28,10 @@ struct StudyRunOptions {
   std::function<sim::Provenance(const sim::SimulationConfig&)> provenance_of;  ///< required
   /// Only these variations (by name) are run now; empty: all (a study run in pieces).
   std::vector<std::string> only;
+  /// Tests only (issue 28 §3): the signal_job-th sample a variation's run starts raises
+  /// signal_at (ensemble::JobsOptions::signal_job), so a test interrupts at a fixed step.
+  std::size_t signal_job = 0;
+  sim::SignalAtTime signal_at;
   /// Rank 0: a bed is being prepared (variation, simulated time [s], KE ratio [-]).
   std::function<void(const std::string&, double, double)> bed_progress;
   /// Rank 0: a variation's samples progress (variation, the jobs' progress).

@@ -99,7 +99,8 @@ add_test(NAME integration.paraview
 set_tests_properties(integration.paraview PROPERTIES LABELS "integration;slow" TIMEOUT 600 SKIP_RETURN_CODE 77)
 
 # `saltation study` end to end (issue 27): pieces == one run, provenance per variation, a
-# no-op variation within noise, refusals that write nothing (about 10 s).
+# no-op variation within noise, a SIGINT at a fixed step resumed from its checkpoint, refusals
+# that write nothing (about 30 s).
 add_test(NAME integration.study
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_study.sh $<TARGET_FILE:saltation> ${CMAKE_BINARY_DIR}/study-check)
 set_tests_properties(integration.study PROPERTIES LABELS integration TIMEOUT 600)

@@ -3,8 +3,9 @@
 # samples x 0.05 s.
 # - a study run in pieces (--only) and then to the end gives the same bytes as one run
 #   uninterrupted: every HDF5 file outside /provenance, every sustained.json, study.csv, and
-#   study.json outside run_info (and so does one interrupted by SIGINT, when the build has
-#   the test-only signal);
+#   study.json outside run_info; and so does one stopped by SIGINT at a fixed step of its
+#   second sample (the hidden --test-signal), then rerun: exit 130, a checkpoint left, and
+#   the rerun resumes that sample from it (/provenance/resumed_from, resume_checks.py);
 # - every variation's files record its own overrides (restitution 0.8 where set, 0.65 else);
 # - a deliberate no-op variation (checkpoints more often) moves nothing: every difference
 #   from the base is exactly zero and no verdict is "moves"; the restitution variation moves
@@ -14,6 +15,7 @@
 # - --json prints study.json; the tornado figures are drawn.
 #   check_study.sh <saltation binary> <scratch folder>
 set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
 bin=$1
 dir=$2
 rm -rf "$dir" && mkdir -p "$dir"
@@ -58,7 +60,18 @@ grep -q "1 of 3 variations finished" p1.log || { echo "no word on the variations
 "$bin" study tiny.toml --out pieces --threads 2 --replicates 200 --no-plots > p3.log 2>&1 || { cat p3.log; exit 1; }
 grep -q "base: 0 samples run, 4 found finished" p3.log || { echo "the base was not found finished"; cat p3.log; exit 1; }
 
-/usr/bin/python3 - whole pieces whole.json <<'PY'
+# Stopped by SIGINT in the base's second sample (u* = 1.2 m/s, sample 0) at t = 0.03 s.
+status=0
+"$bin" study tiny.toml --out signalled --threads 2 --replicates 200 --no-plots --test-signal INT@0.03:2 > s1.log 2>&1 || status=$?
+[[ $status -eq 130 ]] || { echo "SIGINT: exit status $status, expected 130"; cat s1.log; exit 1; }
+[[ ! -e signalled/study.json ]] || { echo "an interrupted study was analysed"; exit 1; }
+/usr/bin/python3 "$here/resume_checks.py" checkpoints signalled > signalled.checkpoints
+[[ $(wc -l < signalled.checkpoints) -ge 1 ]] || { echo "SIGINT left no checkpoint"; exit 1; }
+"$bin" study tiny.toml --out signalled --threads 2 --replicates 200 --no-plots > s2.log 2>&1 || { cat s2.log; exit 1; }
+/usr/bin/python3 "$here/resume_checks.py" verify signalled signalled.checkpoints
+
+for other in pieces signalled; do
+/usr/bin/python3 - whole $other whole.json <<'PY'
 import glob, json, os, sys, subprocess, tomllib
 import h5py
 whole, pieces, printed = sys.argv[1:4]
@@ -95,8 +108,9 @@ assert all(r["difference"] in (0, None) for r in noop if r["quantity"] != "base_
 q = [r for r in rows if r["variation"] == "restitution-0.8" and r["quantity"] == "Q_s"]
 assert len(q) == 4 and any(r["verdict"] == "moves" for r in q), q
 assert {v["name"]: v["bed_identical_to_base"] for v in a["variations"]} == {"base": True, "restitution-0.8": False, "no-op": True}
-print("study: pieces == whole, provenance per variation, no-op within noise, restitution moves Q_s")
+print(f"study: {pieces} == whole, provenance per variation, no-op within noise, restitution moves Q_s")
 PY
+done
 
 # Refusals: nothing written, the folder as it was.
 before=$(snapshot whole)
