@@ -150,7 +150,19 @@ TEST(Run, ResumeRefusesADifferentConfiguration) {
   sim::RunOptions part = interrupted_run(c, bed, dir / "run.h5", "a");
   part.resume = true;
   part.provenance = provenance_for("b");
-  EXPECT_THROW((void)sim::run_sample(c, bed, part), std::runtime_error);
+  // The refusal itself, not any runtime_error (a missing bed, an unreadable file): it names
+  // the checkpoint and says that the configuration differs; the checkpoint is kept.
+  const auto checkpoint = sim::checkpoint_path(part);
+  try {
+    (void)sim::run_sample(c, bed, part);
+    ADD_FAILURE() << "a checkpoint of another configuration was resumed";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(checkpoint.string()), std::string::npos) << what;
+    EXPECT_NE(what.find("different configuration"), std::string::npos) << what;
+  }
+  EXPECT_TRUE(std::filesystem::exists(checkpoint));
+  EXPECT_FALSE(std::filesystem::exists(dir / "run.h5"));
   std::filesystem::remove_all(dir);
 }
 
