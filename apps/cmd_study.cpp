@@ -55,6 +55,14 @@ void study_command(const StudyArgs& args) {
       std::ofstream(folder / "study.toml") << spec.source_text;
     }
   }
+  const sim::SimulationConfig& base = spec.variations.front().configs.front();
+  study::StudyAnalysisInputs inputs;
+  inputs.folder = folder;
+  inputs.air_density = base.wind.drag.fluid_density;
+  inputs.gravity = base.grains.gravity;
+  inputs.bootstrap_seed = base.run.seed;
+  inputs.replicates = args.replicates;
+  inputs.threads = threads;
   if (!args.analysis_only) {
     comm.barrier();
     app::ProgressPrinter progress("study");
@@ -74,6 +82,7 @@ void study_command(const StudyArgs& args) {
       progress.update(p.fraction, fmt::format("{}: {}/{} samples done, {:.0f} steps/s", v, p.finished, p.total,
                                               p.steps_per_second));
     };
+    options.after_variation = [&](std::size_t v) { study::analyse_variation_points(spec, v, inputs); };
     options.variation_done = [&](const std::string& v, std::size_t run, std::size_t found) {
       progress.finish(fmt::format("{}: {} samples run, {} found finished", v, run, found));
     };
@@ -95,14 +104,6 @@ void study_command(const StudyArgs& args) {
     }
   }
   if (comm.rank() != 0) return;
-  const sim::SimulationConfig& base = spec.variations.front().configs.front();
-  study::StudyAnalysisInputs inputs;
-  inputs.folder = folder;
-  inputs.air_density = base.wind.drag.fluid_density;
-  inputs.gravity = base.grains.gravity;
-  inputs.bootstrap_seed = base.run.seed;
-  inputs.replicates = args.replicates;
-  inputs.threads = threads;
   app::ProgressPrinter progress("analysis");
   inputs.progress = [&](std::size_t done, std::size_t total, const std::string& what) {
     progress.update(static_cast<double>(done) / static_cast<double>(total), fmt::format("{}/{}: {}", done, total, what));

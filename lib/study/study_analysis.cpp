@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 #include "analysis/plateau.hpp"
@@ -18,7 +19,9 @@
 #include "analysis/sweep_fits.hpp"
 #include "analysis/transport_sustained.hpp"
 #include "ensemble/sweep.hpp"
+#include "io/h5_file.hpp"
 #include "reproduction/counting_selections.hpp"
+#include "sim/results_folder.hpp"
 #include "sim/run_files.hpp"
 #include "study/study_run.hpp"
 
@@ -184,6 +187,86 @@ ShearPoint analyse_shear_point(const std::filesystem::path& ensemble_file, std::
   return sp;
 }
 
+constexpr int kPointFormat = 1;
+
+// The cache of one analysed (variation, u*) beside its ensemble file: the full ensembles'
+// headlines and every replicate's, so that a study committed in pieces needs neither the run
+// files nor the ensembles and their companions (megabytes per point) to be analysed again.
+void write_point(const std::filesystem::path& file, const ShearPoint& sp, const StudyAnalysisInputs& in,
+                 const std::string& config_toml) {
+  auto f = io::H5File::create(file);
+  f.create_group("/point");
+  f.set_attribute("/point", "kind", "saltation-study-point");
+  f.set_attribute("/point", "format_version", kPointFormat);
+  f.set_attribute("/point", "replicates", in.replicates);
+  f.set_attribute("/point", "bootstrap_seed", static_cast<std::int64_t>(in.bootstrap_seed));
+  f.set_attribute("/point", "quantities", static_cast<std::int64_t>(kQuantities.size()));
+  f.write_string("/provenance/config", config_toml);  // as every file: what it was made with
+  for (std::size_t s = 0; s < kSelections.size(); ++s) {
+    const auto& p = sp.selection[s];
+    const std::string g = "/" + kSelections[s];
+    f.write(g + "/value", std::span<const double>(p.value));
+    Eigen::MatrixXd reps(static_cast<Eigen::Index>(p.replicates.size()), static_cast<Eigen::Index>(kQuantities.size()));
+    for (std::size_t r = 0; r < p.replicates.size(); ++r)
+      for (std::size_t q = 0; q < kQuantities.size(); ++q)
+        reps(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(q)) = p.replicates[r][q];
+    f.write_matrix(g + "/replicates", reps, {.compression = io::Compression::gzip});
+    f.set_attribute(g, "flux_se", p.flux_se);
+    f.set_attribute(g, "mass_se", p.mass_se);
+    f.set_attribute(g, "samples", p.samples);
+  }
+  f.set_attribute("/point", "base_height", sp.base_height);
+  f.set_attribute("/point", "base_low", sp.base_low);
+  f.set_attribute("/point", "base_high", sp.base_high);
+  f.write("/point/sustained", std::span<const double>(sp.sustained));
+  f.commit();
+}
+
+// The cached point, when it was made with these settings and this configuration.
+std::optional<ShearPoint> read_point(const std::filesystem::path& file, const StudyAnalysisInputs& in,
+                                     const std::string& config_toml) {
+  if (!std::filesystem::exists(file)) return std::nullopt;
+  const auto f = io::H5File::open_read(file);
+  if (f.attribute_int("/point", "format_version") != kPointFormat ||
+      f.attribute_int("/point", "replicates") != in.replicates ||
+      f.attribute_int("/point", "bootstrap_seed") != static_cast<std::int64_t>(in.bootstrap_seed) ||
+      f.attribute_int("/point", "quantities") != static_cast<std::int64_t>(kQuantities.size()))
+    return std::nullopt;
+  if (!sim::config_differences(f.read_string("/provenance/config"), config_toml).empty())
+    throw std::runtime_error(fmt::format("{}: made with another configuration; move it away", file.string()));
+  ShearPoint sp;
+  for (std::size_t s = 0; s < kSelections.size(); ++s) {
+    auto& p = sp.selection[s];
+    const std::string g = "/" + kSelections[s];
+    const auto value = f.read_vector(g + "/value");
+    std::copy(value.begin(), value.end(), p.value.begin());
+    const auto reps = f.read_matrix(g + "/replicates");
+    p.replicates.resize(static_cast<std::size_t>(reps.rows()));
+    for (Eigen::Index r = 0; r < reps.rows(); ++r)
+      for (std::size_t q = 0; q < kQuantities.size(); ++q) p.replicates[static_cast<std::size_t>(r)][q] = reps(r, static_cast<Eigen::Index>(q));
+    p.flux_se = f.attribute_double(g, "flux_se");
+    p.mass_se = f.attribute_double(g, "mass_se");
+    p.samples = static_cast<int>(f.attribute_int(g, "samples"));
+  }
+  sp.base_height = f.attribute_double("/point", "base_height");
+  sp.base_low = f.attribute_double("/point", "base_low");
+  sp.base_high = f.attribute_double("/point", "base_high");
+  sp.sustained = f.read_vector("/point/sustained");
+  return sp;
+}
+
+// The point from its cache, or analysed from its ensemble files and cached.
+ShearPoint load_or_analyse(const StudySpec& spec, std::size_t v, std::size_t i, const StudyAnalysisInputs& in) {
+  const auto plan = variation_plan(spec, in.folder, v);
+  const auto ensemble = ensemble::ensemble_file(plan, plan.points[i]);
+  const auto cache = point_file(ensemble);
+  const std::string& config = spec.variations[v].config_tomls[i];
+  if (auto cached = read_point(cache, in, config)) return *cached;
+  ShearPoint sp = analyse_shear_point(ensemble, i, in);
+  write_point(cache, sp, in, config);
+  return sp;
+}
+
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 double percentile(std::vector<double> v, double q) {
@@ -240,6 +323,15 @@ double fit_threshold(std::size_t law, const std::vector<double>& u, const std::v
 
 }  // namespace
 
+std::filesystem::path point_file(const std::filesystem::path& ensemble_file) {
+  auto f = ensemble_file;
+  return f.replace_extension(".study-point.h5");
+}
+
+void analyse_variation_points(const StudySpec& spec, std::size_t variation, const StudyAnalysisInputs& in) {
+  for (std::size_t i = 0; i < spec.shear_velocities.size(); ++i) (void)load_or_analyse(spec, variation, i, in);
+}
+
 PairedInterval paired_interval(const std::vector<double>& variant, const std::vector<double>& base,
                                double confidence_level, double min_success_fraction) {
   if (variant.size() != base.size())
@@ -274,7 +366,7 @@ json analyse_study(const StudySpec& spec, const StudyAnalysisInputs& in) {
   for (std::size_t v = 0; v < nv; ++v) {
     const auto plan = variation_plan(spec, in.folder, v);
     for (std::size_t i = 0; i < nu; ++i) {
-      data[v].push_back(analyse_shear_point(ensemble::ensemble_file(plan, plan.points[i]), i, in));
+      data[v].push_back(load_or_analyse(spec, v, i, in));
       if (in.progress) in.progress(++done, nv * nu, fmt::format("{} at {}", spec.variations[v].name, plan.points[i].label));
     }
   }

@@ -52,8 +52,20 @@ struct StudyAnalysisInputs {
   std::function<void(std::size_t, std::size_t, const std::string&)> progress;
 };
 
-/// Reads every variation's ensemble files and sustained.json (the base's and every
-/// variation's must all be there: throws std::runtime_error naming the first missing one)
+/// ".../ensemble/ustar_1.20.h5" -> ".../ensemble/ustar_1.20.study-point.h5": the analysed
+/// point (both selections' headlines and replicates, the transport base, the sustained
+/// verdicts), written the first time the point is analysed and read instead of the ensemble
+/// files afterwards when it was made with the same replicates, seed and configuration. It is
+/// what a study committed in pieces keeps (a few hundred kB against megabytes of ensembles).
+[[nodiscard]] std::filesystem::path point_file(const std::filesystem::path& ensemble_file);
+
+/// Analyses and caches every u* of one variation (its ensemble files and sustained.json
+/// must be there): what `saltation study` does as each variation finishes.
+void analyse_variation_points(const StudySpec& spec, std::size_t variation, const StudyAnalysisInputs& inputs);
+
+/// Reads every variation's analysed points (point_file), analysing those not cached from
+/// their ensemble files and sustained.json (throws std::runtime_error naming the first
+/// missing one)
 /// and returns study.json: {"format_version", "study", ..., "variations": [...], "rows": [...]}.
 /// Each row: variation, selection ("transport_base", "solid_fraction" or "" for quantities
 /// that need none), quantity, unit, shear_velocity (null for u_t), value, base_value,

@@ -13,6 +13,7 @@
 #include "reproduction/threshold_report.hpp"
 #include "sim/bed_preparation.hpp"
 #include "sim/run_files.hpp"
+#include "study/study_analysis.hpp"
 
 namespace saltation::study {
 namespace {
@@ -41,12 +42,13 @@ void prepare_bed_once(const Variation& var, const std::filesystem::path& folder,
   std::filesystem::rename(partial, bed_file);
 }
 
-// A point is finished when its ensemble file is there: it is written only once every sample
-// is, and a study committed in pieces keeps it without the run files.
+// A point is finished when its ensemble files are there (they are written only once every
+// sample is) or its analysed point is (a study committed in pieces keeps only that).
 bool point_finished(const ensemble::SweepPlan& plan, const ensemble::SweepPoint& p) {
   const auto e = ensemble::ensemble_file(plan, p);
-  return std::filesystem::exists(e) && std::filesystem::exists(ensemble::samples_file(e)) &&
-         std::filesystem::exists(sustained_file(e));
+  return std::filesystem::exists(point_file(e)) ||
+         (std::filesystem::exists(e) && std::filesystem::exists(ensemble::samples_file(e)) &&
+          std::filesystem::exists(sustained_file(e)));
 }
 
 // Per sample of each point whose run files are all there: does it sustain transport.
@@ -97,6 +99,7 @@ StudyRunResult run_study(const StudySpec& spec, const std::filesystem::path& stu
     const std::size_t found = (plan.points.size() - todo.points.size()) * plan.samples;
     result.skipped += found;
     if (todo.points.empty()) {
+      if (comm.rank() == 0 && options.after_variation) options.after_variation(v);
       if (comm.rank() == 0 && options.variation_done) options.variation_done(var.name, 0, found);
       result.finished_variations.push_back(var.name);
       continue;
@@ -125,6 +128,7 @@ StudyRunResult run_study(const StudySpec& spec, const std::filesystem::path& stu
     if (comm.rank() == 0) {
       (void)ensemble::reduce_sweep(todo, options.provenance_of);
       write_sustained(todo);
+      if (options.after_variation) options.after_variation(v);
       if (options.variation_done) options.variation_done(var.name, r.completed, found + r.skipped);
     }
     comm.barrier();

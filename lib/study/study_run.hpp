@@ -6,9 +6,9 @@
 // `<label>.sustained.json` (per sample: does it sustain transport, analysis/
 // transport_sustained.hpp; small, so that a folder without its run files keeps the verdicts).
 //
-// Resuming: a sample whose run file exists is finished; a point whose ensemble file exists is
-// finished even without its run files (a study committed in pieces keeps its ensembles and
-// companions, not the run files). Interrupted samples resume from their checkpoints. The
+// Resuming: a sample whose run file exists is finished; a point whose ensemble files, or
+// whose analysed point (study_analysis.hpp: point_file), exist is finished even without its
+// run files (a study committed in pieces keeps its analysed points, beds and sustained.json). Interrupted samples resume from their checkpoints. The
 // folder must have been claimed first (study_record.hpp).
 #include <atomic>
 #include <filesystem>
@@ -36,6 +36,10 @@ struct StudyRunOptions {
   std::function<void(const std::string&, double, double)> bed_progress;
   /// Rank 0: a variation's samples progress (variation, the jobs' progress).
   std::function<void(const std::string&, const ensemble::JobsProgress&)> jobs_progress;
+  /// Rank 0: called with the variation's index once all its points are reduced (or found
+  /// finished), before variation_done: `saltation study` analyses and caches its points there
+  /// (study_analysis.hpp: analyse_variation_points), while the ensembles are on disk.
+  std::function<void(std::size_t)> after_variation;
   /// Rank 0: a variation is finished or found finished (variation, samples run, found).
   std::function<void(const std::string&, std::size_t, std::size_t)> variation_done;
 };

@@ -85,7 +85,21 @@ echo "quick results protected from another preset"
 
 # The analysis alone refits what is on disk, and needs the git-ignored companions: without
 # one it stops before fitting and names it.
+# It reproduces the run's summaries byte for byte: the CSVs, and fits.json outside run_info.
+mkdir -p "$out.before-refit"
+cp "$out"/fits.json "$out"/summary.csv "$out"/threshold.csv "$out"/transport_base.csv "$out.before-refit/"
 "$bin" reproduce --preset quick --out "$out" --analysis-only > "$out.refit.log" 2>&1 || { tail -20 "$out.refit.log"; exit 1; }
+for f in summary.csv threshold.csv transport_base.csv; do
+  cmp -s "$out/$f" "$out.before-refit/$f" || { echo "--analysis-only changed $f"; diff "$out.before-refit/$f" "$out/$f" | head; exit 1; }
+done
+/usr/bin/python3 - "$out/fits.json" "$out.before-refit/fits.json" <<'PY'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+assert a["run_info"]["analysis_only"] is True and b["run_info"]["analysis_only"] is False
+a.pop("run_info"); b.pop("run_info")
+assert a == b, "--analysis-only changed fits.json outside run_info"
+PY
+rm -rf "$out.before-refit"
 companion=$(ls "$out"/ensemble/ustar_*.samples.h5 | head -1)  # a sweep point: the analysis resamples it
 mv "$companion" "$companion.away"
 if "$bin" reproduce --preset quick --out "$out" --analysis-only > "$out.nocompanion.log" 2>&1; then
@@ -93,7 +107,7 @@ if "$bin" reproduce --preset quick --out "$out" --analysis-only > "$out.nocompan
 fi
 grep -q "$(basename "$companion")" "$out.nocompanion.log" || { cat "$out.nocompanion.log"; exit 1; }
 mv "$companion.away" "$companion"
-echo "analysis alone: refits from the ensemble files, and names a missing companion"
+echo "analysis alone: refits the same summaries from the ensemble files, and names a missing companion"
 
 # Checkpoints: a run of a sample's own configuration, longer than one checkpoint interval,
 # must leave a checkpoint beside its output while it runs, at that interval. It is killed at a

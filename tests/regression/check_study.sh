@@ -80,7 +80,7 @@ fw = sorted(os.path.relpath(p, whole) for p in glob.glob(whole + "/variations/**
 fp = sorted(os.path.relpath(p, pieces) for p in glob.glob(pieces + "/variations/**/*", recursive=True) if os.path.isfile(p))
 assert fw == fp, set(fw) ^ set(fp)
 h5 = [f for f in fw if f.endswith(".h5")]
-assert len(h5) == 3 * (1 + 2 * 2 + 2 * 2), len(h5)  # per variation: bed, 4 runs, 2 ensembles + 2 companions
+assert len(h5) == 3 * (1 + 2 * 2 + 2 * 2 + 2), len(h5)  # per variation: bed, 4 runs, 2 ensembles + 2 companions, 2 analysed points
 for f in h5:
     r = subprocess.run(["h5diff", "--exclude-path", "/provenance", f"{whole}/{f}", f"{pieces}/{f}"], capture_output=True, text=True)
     assert r.returncode == 0, f"{f} differs:\n{r.stdout[:2000]}"
@@ -111,6 +111,17 @@ assert {v["name"]: v["bed_identical_to_base"] for v in a["variations"]} == {"bas
 print(f"study: {pieces} == whole, provenance per variation, no-op within noise, restitution moves Q_s")
 PY
 done
+
+# What a study committed in pieces keeps: the beds, sustained.json and the analysed points,
+# not the run files, ensembles and companions. It resumes with nothing to run and analyses
+# to the same study.json.
+cp -r whole slim
+rm -rf slim/variations/*/runs slim/study.json slim/study.csv
+find slim/variations -name 'ustar_*.h5' ! -name '*.study-point.h5' -delete
+"$bin" study tiny.toml --out slim --threads 2 --replicates 200 --no-plots > slim.log 2>&1 || { cat slim.log; exit 1; }
+grep -q "base: 0 samples run, 4 found finished" slim.log || { echo "the slim folder reran samples"; cat slim.log; exit 1; }
+cmp -s slim/study.csv whole/study.csv || { echo "the slim folder's study.csv differs"; exit 1; }
+echo "study: a folder of analysed points alone resumes and analyses to the same study.csv"
 
 # Refusals: nothing written, the folder as it was.
 before=$(snapshot whole)
