@@ -262,6 +262,14 @@ ShearPoint load_or_analyse(const StudySpec& spec, std::size_t v, std::size_t i, 
   const auto cache = point_file(ensemble);
   const std::string& config = spec.variations[v].config_tomls[i];
   if (auto cached = read_point(cache, in, config)) return *cached;
+  if (std::filesystem::exists(cache) && !std::filesystem::exists(ensemble)) {
+    const auto f = io::H5File::open_read(cache);
+    throw std::runtime_error(fmt::format(
+        "{}: analysed with {} replicates and bootstrap seed {}, and its ensemble files are gone: rerun with "
+        "--replicates {} (and the seed of that run), or restore the ensembles to analyse it anew",
+        cache.string(), f.attribute_int("/point", "replicates"), f.attribute_int("/point", "bootstrap_seed"),
+        f.attribute_int("/point", "replicates")));
+  }
   ShearPoint sp = analyse_shear_point(ensemble, i, in);
   write_point(cache, sp, in, config);
   return sp;

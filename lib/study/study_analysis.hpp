@@ -27,7 +27,8 @@
 // per u*: the fraction of samples that sustain transport, and the transport base's height
 // [d]; per variation: u_t from the three laws of reproduction/threshold_report.hpp on the u*
 // from the lowest at which every sample sustains transport up to 1 m/s, when there are at
-// least three such u*.
+// least three such u* (each variation on its own range: a variation that moves the lowest
+// sustained u* fits other points than the base).
 #include <cstdint>
 #include <filesystem>
 #include <functional>

@@ -121,6 +121,9 @@ find slim/variations -name 'ustar_*.h5' ! -name '*.study-point.h5' -delete
 "$bin" study tiny.toml --out slim --threads 2 --replicates 200 --no-plots > slim.log 2>&1 || { cat slim.log; exit 1; }
 grep -q "base: 0 samples run, 4 found finished" slim.log || { echo "the slim folder reran samples"; cat slim.log; exit 1; }
 cmp -s slim/study.csv whole/study.csv || { echo "the slim folder's study.csv differs"; exit 1; }
+status=0; "$bin" study tiny.toml --out slim --threads 2 --replicates 300 --no-plots > slim2.log 2>&1 || status=$?
+[[ $status -eq 1 ]] && grep -q "analysed with 200 replicates" slim2.log \
+  || { echo "other analysis settings without the ensembles: status $status"; cat slim2.log; exit 1; }
 echo "study: a folder of analysed points alone resumes and analyses to the same study.csv"
 
 # Refusals: nothing written, the folder as it was.
