@@ -74,4 +74,31 @@ double lowest_any_sustained(std::span<const SustainCount> counts) {
   return lowest_from_top(counts, [](const SustainCount& c) { return c.sustained > 0; });
 }
 
+std::pair<double, double> wilson_interval(int successes, int trials, double z) {
+  if (trials <= 0) return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  const double n = trials, p = successes / n, z2 = z * z;
+  const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);
+  const double half = z * std::sqrt(p * (1 - p) / n + z2 / (4 * n * n)) / (1 + z2 / n);
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+HalfSustainedThreshold half_sustained_threshold(std::span<const SustainCount> counts, double z) {
+  std::vector<SustainCount> c(counts.begin(), counts.end());
+  std::sort(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.shear_velocity > b.shear_velocity; });
+  // The lowest u* of the run from the top in which `holds` is true (NaN if the top fails).
+  const auto run_end = [&](auto holds) {
+    double lowest = std::numeric_limits<double>::quiet_NaN();
+    for (const auto& k : c) {
+      if (!holds(k)) break;
+      lowest = k.shear_velocity;
+    }
+    return lowest;
+  };
+  HalfSustainedThreshold t;
+  t.value = run_end([](const SustainCount& k) { return k.samples > 0 && 2 * k.sustained >= k.samples; });
+  t.low = run_end([&](const SustainCount& k) { return wilson_interval(k.sustained, k.samples, z).second >= 0.5; });
+  t.high = run_end([&](const SustainCount& k) { return wilson_interval(k.sustained, k.samples, z).first >= 0.5; });
+  return t;
+}
+
 }  // namespace saltation::analysis

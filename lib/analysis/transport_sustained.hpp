@@ -18,6 +18,7 @@
 //    hops decides nothing, yet short enough to describe the end of the run.
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace saltation::analysis {
@@ -60,5 +61,21 @@ struct SustainCount {
 /// The lowest u* in `counts` with at least one sample sustaining transport, counted down
 /// from the highest and stopping at the first u* where none does (NaN if the highest has none).
 [[nodiscard]] double lowest_any_sustained(std::span<const SustainCount> counts);
+
+/// The cessation threshold as the lowest u* at which at least half of the samples sustain
+/// transport (issue 27 §5; model.md §9: in this model family u_t is where saturated transport
+/// stops under hysteresis), read from the highest u* down as lowest_all_sustained, with an
+/// interval from the sustaining fractions' Wilson score intervals (95 %): `low` is where the
+/// top run of u* whose interval's upper end is >= 1/2 ends (half could still sustain there),
+/// `high` where the run whose lower end is >= 1/2 ends (half do sustain, beyond the noise of
+/// the sample count). low <= value <= high; NaN where the highest u* already fails the test.
+struct HalfSustainedThreshold {
+  double value = 0.0, low = 0.0, high = 0.0;  ///< [m/s]
+};
+[[nodiscard]] HalfSustainedThreshold half_sustained_threshold(std::span<const SustainCount> counts,
+                                                              double z = 1.959963984540054);
+
+/// The Wilson score interval of k successes in n trials at normal quantile z: {lower, upper}.
+[[nodiscard]] std::pair<double, double> wilson_interval(int successes, int trials, double z = 1.959963984540054);
 
 }  // namespace saltation::analysis

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <utility>
 
 #include "analysis/sweep_fits.hpp"
 #include "io/h5_file.hpp"
@@ -176,6 +177,53 @@ json threshold_report(const std::filesystem::path& folder, const std::vector<Thr
   ThresholdFitRange used = range;
   if (const double lo = analysis::lowest_all_sustained(rest); std::isfinite(lo)) used.min_shear_velocity = lo;
   r["fits"] = threshold_fits(plan_points, used, air_density, gravity);
+  // u_t as the cessation threshold under hysteresis (issue 27 §5, model.md §9): the lowest u*
+  // of the descent at which half of the samples sustain transport, with the interval the
+  // sustaining fractions allow.
+  {
+    const auto half = analysis::half_sustained_threshold(down);
+    r["descent_half_sustained"] = {
+        {"value", number_or_null(half.value)},
+        {"low", number_or_null(half.low)},
+        {"high", number_or_null(half.high)},
+        {"rule", "the lowest u* of the descent, read from the top down, at which at least half of the samples "
+                 "sustain transport; low/high: where the runs end whose 95 % Wilson interval of the sustaining "
+                 "fraction reaches 1/2 from above / lies wholly at or above 1/2"}};
+  }
+  // The Q_s law's u_t moves with the range fitted (issue 27 §5): the same law on several.
+  {
+    json ranges = json::array();
+    for (const auto& [lo, hi] : std::vector<std::pair<double, double>>{{0.35, 1.0}, {0.35, 1.8}, {0.5, 1.8}}) {
+      const auto f = threshold_fits(plan_points, {lo, hi}, air_density, gravity)["flux_quadratic"];
+      ranges.push_back({{"u_range", {lo, hi}}, {"points", f["points"]}, {"u_t", f["u_t"]},
+                        {"reduced_chi_square", f["reduced_chi_square"]}});
+    }
+    r["flux_quadratic_ranges"] = ranges;
+  }
+  // The u* > 4 u_t lines of §9 under the descent's u_t, beside those under the Q_s law's
+  // (fits.json's sweep): which points they take and what a, b, c and α become.
+  if (const double ut = analysis::half_sustained_threshold(down).value; std::isfinite(ut)) {
+    std::vector<double> u, ls, lse, vs;
+    for (const auto& p : plan_points) {
+      const auto& f = p["saturation_fit"];
+      if (!(f["status"] == "converged" || f["status"] == "converged_from_above")) continue;
+      u.push_back(p["shear_velocity"].get<double>());
+      ls.push_back(f["L_s"]["value"].get<double>());
+      const bool boot = f["bootstrap"]["status"] == "ok";
+      lse.push_back(boot ? f["bootstrap"]["std"].get<double>() : value_of(f["L_s"], "se"));
+      vs.push_back(value_of(p["V_s"]));
+    }
+    const auto lines = analysis::fit_saturation_length_lines(u, ls, lse, vs, ut, gravity);
+    const auto line = [](const analysis::LineFit& l) {
+      json j{{"equation", l.equation}, {"status", analysis::to_string(l.fit.status)}, {"points", l.x.size()},
+             {"reduced_chi_square", number_or_null(l.reduced_chi_square)}};
+      for (std::size_t k = 0; k < l.names.size(); ++k)
+        j["parameters"][l.names[k]] = l.ok() ? estimate_json(l.parameter(k)) : json(nullptr);
+      return j;
+    };
+    r["lines_under_descent_u_t"] = {{"u_t", ut}, {"points", lines.points}, {"affine", line(lines.affine)},
+                                    {"proportional", line(lines.proportional)}, {"velocity", line(lines.velocity)}};
+  }
   r["u_t_figure2"] = {
       {"law", "flux_quadratic"},
       {"estimate", r["fits"]["flux_quadratic"]["u_t"]},
@@ -208,6 +256,11 @@ void write_threshold_markdown(std::ostream& md, const json& r) {
      << " in some samples, in all down to " << fmt_u(r["descent_all_sustained"]) << ".\n";
   md << "- u* where the descent transports while a start from rest fails in some sample (two states coexist): "
      << (r["coexistence_shear_velocities"].empty() ? std::string("none") : r["coexistence_shear_velocities"].dump()) << ".\n";
+  if (r.contains("descent_half_sustained")) {
+    const auto& h = r["descent_half_sustained"];
+    md << "- Half of the descent's samples sustain transport down to " << fmt_u(h["value"]) << " (interval "
+       << fmt_u(h["low"]) << " to " << fmt_u(h["high"]) << ": " << h["rule"].get<std::string>() << ").\n";
+  }
   md << "\nu_t extrapolated (95 % intervals):\n\n";
   for (const char* k : {"flux_quadratic", "mass_friction", "flux_cubic"}) {
     const auto& f = r["fits"][k];
@@ -216,6 +269,12 @@ void write_threshold_markdown(std::ostream& md, const json& r) {
                       f["u_range"][1].get<double>(), f["points"].get<int>(),
                       f["reduced_chi_square"].is_number() ? fmt::format("{:.3g}", f["reduced_chi_square"].get<double>()) : "–");
   }
+  if (r.contains("flux_quadratic_ranges"))
+    for (const auto& g : r["flux_quadratic_ranges"])
+      md << fmt::format("- Q_s = A (u*^2 - u_t^2) on u* in [{:.2f}, {:.2f}] m/s ({} points): u_t = {} m/s, reduced χ² = {}\n",
+                        g["u_range"][0].get<double>(), g["u_range"][1].get<double>(), g["points"].get<int>(),
+                        fmt_est(g["u_t"]),
+                        g["reduced_chi_square"].is_number() ? fmt::format("{:.3g}", g["reduced_chi_square"].get<double>()) : "–");
   md << "\nFigure 2 and the u* > 4 u_t selection use u_t = " << fmt_est(r["u_t_figure2"]["estimate"]) << " m/s ("
      << r["u_t_figure2"]["law"].get<std::string>() << "): " << r["u_t_figure2"]["why"].get<std::string>() << "\n";
 }

@@ -74,3 +74,33 @@ TEST(TransportSustained, ThresholdsAreReadFromTheTopDown) {
   EXPECT_TRUE(std::isnan(lowest_all_sustained(none)));
   EXPECT_TRUE(std::isnan(lowest_any_sustained(none)));
 }
+
+namespace saltation::analysis {
+namespace {
+
+TEST(HalfSustained, WilsonIntervalMatchesTheClosedFormAndItsEdges) {
+  // 3 of 6 at 95 %: centre 0.5, half-width z sqrt(1/24 + z²/144)/(1 + z²/6) = 0.31238.
+  const auto [lo, hi] = wilson_interval(3, 6);
+  EXPECT_NEAR(lo, 0.5 - 0.31238, 1e-5);
+  EXPECT_NEAR(hi, 0.5 + 0.31238, 1e-5);
+  EXPECT_NEAR(wilson_interval(0, 6).first, 0.0, 1e-12);
+  EXPECT_EQ(wilson_interval(6, 6).second, 1.0);
+  EXPECT_NEAR(wilson_interval(6, 6).first, 0.6097, 1e-4);  // n/(n + z²)
+}
+
+TEST(HalfSustained, TheThresholdAndItsIntervalAreReadFromTheTopDown) {
+  // Descent of 6 samples: all sustain down to 0.40, then 4, 3, 1, 0 of 6; a lucky 0.20 below.
+  const std::vector<SustainCount> c{{0.20, 6, 2}, {0.25, 6, 0}, {0.30, 6, 1}, {0.35, 6, 3},
+                                    {0.40, 6, 4}, {0.45, 6, 6}, {0.50, 6, 6}};
+  const auto t = half_sustained_threshold(c);
+  EXPECT_DOUBLE_EQ(t.value, 0.35);  // 3/6 >= 1/2, 1/6 below it
+  EXPECT_DOUBLE_EQ(t.high, 0.45);   // 4/6: the Wilson lower end 0.30 < 1/2
+  EXPECT_DOUBLE_EQ(t.low, 0.30);    // 1/6: upper end 0.64 >= 1/2; 0/6: 0.39 < 1/2
+  EXPECT_LE(t.low, t.value);
+  EXPECT_LE(t.value, t.high);
+  const std::vector<SustainCount> dead{{0.5, 6, 0}};
+  EXPECT_TRUE(std::isnan(half_sustained_threshold(dead).value));
+}
+
+}  // namespace
+}  // namespace saltation::analysis
