@@ -45,6 +45,13 @@ json analyse_point(const AnalysisInputs& in, const AnalysedPoint& point, const s
     samples = base.samples;
     base_json = transport_base_json(base);
     grains = grains_above(file, base.estimate.base.height);
+  } else if (sel == kProductionBaseSelection) {
+    const auto base = production_base_samples(file);
+    samples = base.samples;
+    base_json = {{"height_d", base.height_diameters}, {"peak_production_per_s", base.peak.production},
+                 {"definition", "the height above h where tau_p(z) d<v_x>/dz peaks on the saturated mean profiles, "
+                                "tau_p from the wind by Eq. (1) (analysis/production_base.hpp)"}};
+    grains = grains_above(file, base.height_diameters);
   } else {
     samples = read_samples(file, sel);
     grains = io::H5File::open_read(file).read_vector("/timeseries/grains_" + sel);
@@ -97,7 +104,7 @@ json analyse_point(const AnalysisInputs& in, const AnalysedPoint& point, const s
               {"saturation_fit", fj},
               // Which of M and V relaxes slower (issue 12 §5): the same resampled ensembles.
               {"relaxation", analyse_relaxation(samples, boot_options)}};
-  if (!base_json.is_null()) out["transport_base"] = base_json;
+  if (!base_json.is_null()) out[sel == kProductionBaseSelection ? "production_base" : "transport_base"] = base_json;
   return out;
 }
 
@@ -195,6 +202,16 @@ nlohmann::json analyse_sweep(const AnalysisInputs& in) {
       std::count_if(selections.begin(), selections.end(), [&](const std::string& s) { return offset_of(s, &unused); }) >= 2;
   if (has_family)
     for (const double k : kTransportBaseShares) selections.push_back(transport_base_selection(k));
+  // The production-rate base (issue 27 §4), where every point's profiles have its peak.
+  json production_note = has_family ? "analysed" : "omitted: no counting family";
+  if (has_family) {
+    std::string missing;
+    for (const auto& p : in.points)
+      if (const auto b = production_base_samples(in.folder / p.ensemble_file, false); !b.peak.found)
+        missing += fmt::format(" {} ({})", p.label, b.peak.message);
+    if (missing.empty()) selections.push_back(kProductionBaseSelection);
+    else production_note = "omitted: no peak at" + missing;
+  }
   // The default "above the bed" (the top level, Figures 1–2): the transport base where there
   // is one (docs/transport-base.md), else the first recorded selection (the solid-fraction h).
   const std::string preferred = has_family ? transport_base_selection(0.5) : selections.front();
@@ -205,6 +222,7 @@ nlohmann::json analyse_sweep(const AnalysisInputs& in) {
   out["samples"] = out["points"].empty() ? 0 : out["points"][0]["samples"].get<int>();
   out["figure1_shear_velocity"] = 1.2;
   out["tables"] = tables;
+  out["production_base"] = production_note;
   // Figures 1–2 are drawn for these too (scripts/plot_figures.py: fig1_<sel>, fig2_<sel>).
   out["figure_selections"] = has_family ? json::array({"transport_base", "solid_fraction"}) : json::array();
   if (!in.dt_check.empty()) {

@@ -8,6 +8,7 @@
 #include "ensemble/reduction.hpp"
 #include "io/h5_file.hpp"
 #include "sim/measurements.hpp"
+#include "sim/results_folder.hpp"
 
 namespace saltation::reproduction {
 namespace {
@@ -133,6 +134,36 @@ TransportBaseSamples transport_base_samples(const std::filesystem::path& file, d
   out.profile = analysis::kinetic_share(layers, begin, gravity);
   out.estimate = analysis::estimate_transport_base(layers, begin, gravity, share, replicates, seed);
   out.samples = analysis::series_above(layers, out.estimate.base.height);
+  return out;
+}
+
+ProductionBaseSamples production_base_samples(const std::filesystem::path& file, bool with_samples) {
+  const auto f = io::H5File::open_read(file);
+  const auto config = sim::toml_key_values(f.read_string("/provenance/config"));
+  const auto number = [&](const char* key) {
+    const auto it = config.find(key);
+    if (it == config.end()) throw std::runtime_error(fmt::format("{}: /provenance/config has no {}", file.string(), key));
+    return std::stod(it->second);
+  };
+  const double shear_velocity = number("wind.shear_velocity"), von_karman = number("wind.von_karman");
+  const double roughness_length = number("wind.roughness_length"), mean_diameter = number("grains.mean_diameter");
+  ProductionBaseSamples out;
+  if (!f.exists("/profiles_saturated/wind")) {
+    out.peak.message = "no saturated profiles in " + file.string();
+    out.peak.height = out.peak.production = NAN;
+    out.height_diameters = NAN;
+    return out;
+  }
+  const double h = f.attribute_double("/profiles_saturated", "bed_height");
+  auto z = f.read_vector("/profiles/z");
+  for (auto& x : z) x -= h;
+  out.peak = analysis::production_peak(z, f.read_vector("/profiles_saturated/density"),
+                                       f.read_vector("/profiles_saturated/momentum"),
+                                       f.read_vector("/profiles_saturated/wind"), shear_velocity, von_karman,
+                                       roughness_length);
+  out.height_diameters = out.peak.height / mean_diameter;
+  if (out.peak.found && with_samples)
+    out.samples = analysis::series_above(read_counting_layers(file), out.height_diameters);
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/production_base.hpp"
 #include "analysis/transport_base.hpp"
 #include "analysis/transport_series.hpp"
 
@@ -23,6 +24,23 @@ inline const std::vector<double> kTransportBaseShares{0.5, 0.25, 0.75};
 [[nodiscard]] std::string transport_base_selection(double share);
 /// Whether `selection` names a transport base; sets `share` if so.
 [[nodiscard]] bool is_transport_base(const std::string& selection, double* share = nullptr);
+
+/// "production_base": the counting family above the height where τ_p d⟨v_x⟩/dz peaks
+/// (analysis/production_base.hpp, issue 27 §4), analysed beside the transport base.
+inline constexpr const char* kProductionBaseSelection = "production_base";
+
+/// The production-rate base of one ensemble file, from its saturated mean profiles
+/// (/profiles/z, /profiles_saturated/{density, momentum, wind} and the window's mean h) and the
+/// u*, κ, z_0 and d its /provenance/config records: z_r − h in d and the per-sample series
+/// above it (the counting family interpolated, as for the transport base). `samples` is empty
+/// when no peak is found (`peak.message` says why).
+struct ProductionBaseSamples {
+  analysis::ProductionPeak peak;
+  double height_diameters = 0.0;                  ///< (z_r − h)/d [-]
+  std::vector<analysis::TransportSeries> samples;
+};
+[[nodiscard]] ProductionBaseSamples production_base_samples(const std::filesystem::path& file,
+                                                            bool with_samples = true);
 
 /// The offset in d of an "above_<k>d" selection; false for any other name.
 [[nodiscard]] bool offset_of(const std::string& selection, double* offset_diameters);
