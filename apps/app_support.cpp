@@ -51,6 +51,9 @@ sim::Provenance make_provenance(const sim::SimulationConfig& config) {
                          .build_type = SALTATION_BUILD_TYPE,
                          .compile_flags = SALTATION_COMPILE_FLAGS,
                          .command_line = g_command_line,
+                         .seed = config.run.seed,
+                         .hostname = sim::host_name(),
+                         .started = std::chrono::steady_clock::now(),
                          .start_time = sim::utc_now(),
                          .end_time = ""};
 }

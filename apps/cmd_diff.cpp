@@ -184,7 +184,7 @@ void register_diff(CLI::App& parent) {
   cmd->add_option("--atol", args->atol, "Absolute tolerance (default 0: exact)");
   cmd->add_option("--rtol", args->rtol, "Relative tolerance (default 0: exact)");
   cmd->add_option("--ignore", args->ignore,
-                  "Skip a path ('/provenance/host': it, its children and attributes) or a name ('wall_time') "
+                  "Skip a path ('/final_state': it, its children and attributes) or a name ('wall_time') "
                   "anywhere; repeatable, added to the defaults");
   cmd->add_flag("--no-default-ignores", args->no_default_ignores,
                 "Also compare what is ignored by default (start/end time, wall time, hostname)");

@@ -1,12 +1,13 @@
 #include "ensemble/rank_threads.hpp"
 
 #include <sched.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <fmt/core.h>
 #include <stdexcept>
 #include <thread>
+
+#include "sim/run_files.hpp"
 
 namespace saltation::ensemble {
 
@@ -28,9 +29,7 @@ int default_rank_threads(Communicator& comm) {
   } else {
     cpus = static_cast<int>(std::thread::hardware_concurrency());
   }
-  char host[256] = {};
-  gethostname(host, sizeof host - 1);
-  return threads_for_rank(comm.all_gather(std::string(host) + "|" + key), comm.rank(), std::max(1, cpus));
+  return threads_for_rank(comm.all_gather(sim::host_name() + "|" + key), comm.rank(), std::max(1, cpus));
 }
 
 }  // namespace saltation::ensemble

@@ -172,8 +172,9 @@ std::vector<std::string> split_lines(const std::string& text) {
 }  // namespace
 
 std::vector<std::string> default_diff_ignores() {
-  // The program writes the times as attributes of /provenance (sim::write_provenance).
-  return {"/provenance@start_time", "/provenance@end_time", "wall_time"};
+  // The program writes the times and the host as attributes of /provenance
+  // (sim::write_provenance); wall_time also names other timings (by name, anywhere).
+  return {"/provenance@start_time", "/provenance@end_time", "/provenance@hostname", "wall_time"};
 }
 
 namespace {
@@ -195,7 +196,7 @@ std::vector<std::string> DiffOptions::validate() const {
   for (const auto& p : informational)
     if (p.empty() || p.front() != '/') problems.push_back("informational entry '" + p + "': must start with '/'");
   for (const auto& p : ignore)
-    if (p.empty()) problems.push_back("ignore entry is empty: give a path ('/provenance/host') or a name");
+    if (p.empty()) problems.push_back("ignore entry is empty: give a path ('/final_state') or a name");
   return problems;
 }
 

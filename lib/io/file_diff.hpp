@@ -16,9 +16,9 @@ namespace saltation::io {
 /// Whether differing configurations alone make the comparison fail.
 enum class ConfigPolicy { report, fail };
 
-/// What is ignored unless told otherwise: times that differ on every run. Entries starting
-/// with '/' ignore that object, everything below it and its attributes; other entries ignore
-/// every dataset or attribute of that name anywhere.
+/// What is ignored unless told otherwise: the times and the host name, which differ from run
+/// to run. Entries starting with '/' ignore that object, everything below it and its
+/// attributes; other entries ignore every dataset or attribute of that name anywhere.
 [[nodiscard]] std::vector<std::string> default_diff_ignores();
 
 struct DiffOptions {

@@ -7,7 +7,8 @@
 
 namespace saltation::sim {
 
-/// /provenance/config (the TOML text) and the attributes of /provenance.
+/// /provenance/config (the TOML text) and the attributes of /provenance; wall_time is the
+/// wall-clock seconds from Provenance::started to this call (NaN without started).
 void write_provenance(io::H5File& file, const Provenance& provenance);
 
 }  // namespace saltation::sim

@@ -1,6 +1,9 @@
 #include "sim/run_files.hpp"
 
+#include <unistd.h>
+
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <fmt/core.h>
 #include <stdexcept>
@@ -176,6 +179,11 @@ void write_provenance(io::H5File& f, const Provenance& p) {
   f.set_attribute("/provenance", "build_type", p.build_type);
   f.set_attribute("/provenance", "compile_flags", p.compile_flags);
   f.set_attribute("/provenance", "command_line", p.command_line);
+  // int64 like every integer of the files; run.seed's range (config_ranges.cpp) keeps it below 2^63.
+  f.set_attribute("/provenance", "seed", static_cast<std::int64_t>(p.seed));
+  f.set_attribute("/provenance", "hostname", p.hostname);
+  const double wall = p.started ? std::chrono::duration<double>(std::chrono::steady_clock::now() - *p.started).count() : NAN;
+  f.set_attribute("/provenance", "wall_time", wall);
   f.set_attribute("/provenance", "start_time", p.start_time);
   f.set_attribute("/provenance", "end_time", p.end_time);
 }
@@ -187,6 +195,12 @@ std::string utc_now() {
   char buf[32];
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
   return buf;
+}
+
+std::string host_name() {
+  char host[256] = {};
+  if (gethostname(host, sizeof host - 1) != 0) return "";
+  return host;
 }
 
 void save_bed(const std::filesystem::path& path, const PreparedBed& bed, const Provenance& provenance) {

@@ -2,7 +2,10 @@
 // Reading and writing what a run leaves on disk: the prepared bed, the checkpoint and the
 // run's output (layout: docs/output-format.md). Every file is written to a temporary and
 // renamed into place (io::H5File), so a crash never leaves a half-written file.
+#include <chrono>
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "core/particle_state.hpp"
@@ -21,12 +24,20 @@ struct Provenance {
   std::string build_type;
   std::string compile_flags;
   std::string command_line;
+  std::uint64_t seed = 0;    ///< run.seed of config_toml (every random stream derives from it)
+  std::string hostname;      ///< the machine that wrote the file (host_name())
+  /// When start_time was taken. /provenance@wall_time is measured from it to the writing of
+  /// the file; without it (a Provenance made by hand) wall_time is NaN.
+  std::optional<std::chrono::steady_clock::time_point> started;
   std::string start_time;    ///< ISO 8601, UTC
   std::string end_time;      ///< ISO 8601, UTC (empty while running)
 };
 
 /// Current UTC time as ISO 8601.
 [[nodiscard]] std::string utc_now();
+
+/// This machine's host name (gethostname; "" if it has none).
+[[nodiscard]] std::string host_name();
 
 void save_bed(const std::filesystem::path& path, const PreparedBed& bed, const Provenance& provenance);
 /// Throws std::runtime_error naming the file and what is missing or malformed.

@@ -67,6 +67,14 @@ add_test(NAME integration.version_commit
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(integration.version_commit PROPERTIES LABELS integration SKIP_RETURN_CODE 77)
 
+# What prepare-bed and run record under /provenance (issue 28 §4): the commit of `version
+# --json`, the seed of --set run.seed, the host name, a sane wall time; diff ignores what
+# differs from run to run. Seconds, on the tests' small bed.
+add_test(NAME integration.provenance
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_provenance.sh $<TARGET_FILE:saltation>
+                 ${CMAKE_BINARY_DIR}/provenance-check)
+set_tests_properties(integration.provenance PROPERTIES LABELS integration TIMEOUT 300)
+
 # One test per case of `saltation regression` (apps/regression_cases.cpp): each computes its
 # case and compares it with reference_data/<case>.h5 on the tight and the physics tier. The
 # references are never regenerated here (that is `saltation regression --update`).

@@ -1,8 +1,10 @@
 // compare_files: the regression audit engine finds what changed, where, and by how much.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <functional>
+#include <optional>
 
 #include "io/file_diff.hpp"
 #include "io/h5_file.hpp"
@@ -23,6 +25,8 @@ struct RunData {
   std::string git_commit = "abc123";
   std::string start_time = "2025-01-01T00:00:00Z";
   std::string end_time = "2025-01-01T01:00:00Z";
+  std::string hostname = "node-a";
+  std::optional<std::chrono::steady_clock::time_point> started;  // /provenance@wall_time: NaN without
   double snapshot_time = 0.5;
   RunData() {
     for (int i = 0; i < 100; ++i) {
@@ -43,6 +47,8 @@ void write_run(const std::filesystem::path& p, const RunData& d,
   provenance.git_commit = d.git_commit;
   provenance.start_time = d.start_time;
   provenance.end_time = d.end_time;
+  provenance.hostname = d.hostname;
+  provenance.started = d.started;
   saltation::sim::write_provenance(f, provenance);
   f.write("/timeseries/time", d.time, "s");
   f.write("/timeseries/M", d.M, "kg/m^2");
@@ -196,6 +202,9 @@ TEST(CompareFiles, IgnoresAndInformationalEntries) {
   b.start_time = "2025-06-01T12:00:00Z";  // ignored by default
   b.end_time = "2025-06-01T13:00:00Z";    // ignored by default
   b.git_commit = "def456";                // informational: shown, never fails
+  b.hostname = "node-b";                  // ignored by default
+  a.started = std::chrono::steady_clock::now() - std::chrono::seconds(5);  // wall times of 5 s and
+  b.started = std::chrono::steady_clock::now() - std::chrono::seconds(100);  // 100 s: ignored by default
   a.M[5] += 1.0;
   write_run(dir / "a.h5", a, [](H5File& f) { f.write("/timeseries/wall_time", std::vector<double>{1.0}); });
   write_run(dir / "b.h5", b, [](H5File& f) { f.write("/timeseries/wall_time", std::vector<double>{2.0}); });
@@ -203,6 +212,8 @@ TEST(CompareFiles, IgnoresAndInformationalEntries) {
   const DiffReport r = compare_files(dir / "a.h5", dir / "b.h5", o);
   EXPECT_FALSE(has_entry(r, "/provenance@start_time"));
   EXPECT_FALSE(has_entry(r, "/provenance@end_time"));
+  EXPECT_FALSE(has_entry(r, "/provenance@hostname"));
+  EXPECT_FALSE(has_entry(r, "/provenance@wall_time"));
   EXPECT_FALSE(has_entry(r, "/timeseries/wall_time"));  // by name, anywhere
   EXPECT_NE(std::find(r.ignored.begin(), r.ignored.end(), "/provenance@start_time"), r.ignored.end());
   EXPECT_NE(std::find(r.ignored.begin(), r.ignored.end(), "/provenance@end_time"), r.ignored.end());
@@ -228,6 +239,9 @@ TEST(CompareFiles, IgnoresAndInformationalEntries) {
   EXPECT_EQ(entry(r3, "/timeseries/wall_time").status, DiffStatus::exceeds_tolerance);
   EXPECT_EQ(entry(r3, "/provenance@start_time").status, DiffStatus::text_differs);
   EXPECT_TRUE(entry(r3, "/provenance@start_time").informational);
+  EXPECT_EQ(entry(r3, "/provenance@hostname").status, DiffStatus::text_differs);
+  EXPECT_EQ(entry(r3, "/provenance@wall_time").status, DiffStatus::exceeds_tolerance);
+  EXPECT_TRUE(entry(r3, "/provenance@wall_time").informational);
 }
 
 TEST(CompareFiles, NanEqualsNanButNotANumber) {
