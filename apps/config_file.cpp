@@ -81,6 +81,11 @@ Key integer(std::string section, std::string name, std::string doc, Get get) {
                            range ? ": allowed " + range->text() : std::string());
       }
     }
+    // Before the cast: an int key given 4294967297 would otherwise become 1 and pass its range.
+    if (!std::in_range<T>(v)) {
+      const auto* range = sim::range_of(k.path());
+      return fmt::format("{} = {} is out of range{}", k.path(), v, range ? ": allowed " + range->text() : std::string());
+    }
     get(c) = static_cast<T>(v);
     return "";
   };

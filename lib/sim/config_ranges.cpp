@@ -9,8 +9,10 @@ std::string KeyRange::text() const {
 }
 
 namespace {
-// Seeds and sample numbers are stored as signed 64-bit integers (docs/output-format.md).
-constexpr double kLargestStoredInteger = 9.2e18;
+// Seeds and sample numbers are stored as signed 64-bit integers (docs/output-format.md), but
+// this table, saltation diff and JSON readers see them as doubles, which hold every integer
+// exactly only up to 2^53: with a bound of 9.2e18, 9.2e18 + 1 compared equal to it and passed.
+constexpr double kLargestStoredInteger = 9007199254740991.0;  // 2^53 - 1
 
 #define VALUE(expr) [](const SimulationConfig& c) { return std::vector<double>{static_cast<double>(c.expr)}; }
 

@@ -75,6 +75,14 @@ add_test(NAME integration.provenance
                  ${CMAKE_BINARY_DIR}/provenance-check)
 set_tests_properties(integration.provenance PROPERTIES LABELS integration TIMEOUT 300)
 
+# Every numeric key's range through `config --check`, with bounds written down independently of
+# lib/sim/config_ranges.cpp (issue 28 §5): refused just outside naming the key, accepted at a
+# closed bound; and bad values given to run, prepare-bed and reproduce write nothing. Seconds.
+add_test(NAME integration.config_bounds
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_config_bounds.py $<TARGET_FILE:saltation>
+                 ${CMAKE_BINARY_DIR}/config-bounds)
+set_tests_properties(integration.config_bounds PROPERTIES LABELS integration TIMEOUT 300)
+
 # One test per case of `saltation regression` (apps/regression_cases.cpp): each computes its
 # case and compares it with reference_data/<case>.h5 on the tight and the physics tier. The
 # references are never regenerated here (that is `saltation regression --update`).
