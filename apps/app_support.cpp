@@ -88,7 +88,8 @@ void ProgressPrinter::finish(const std::string& text) {
 void run_plot_script(const std::string& script, const std::filesystem::path& folder) {
   const std::string path = std::string(SALTATION_SOURCE_DIR) + "/scripts/" + script;
   // Debian's interpreter: it has matplotlib and h5py from Debian's packages.
-  const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}'", path, folder.string());
+  // What the script says goes to stderr: stdout is the command's own (reproduce --json).
+  const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}' 1>&2", path, folder.string());
   if (std::system(cmd.c_str()) != 0)
     throw std::runtime_error(fmt::format("plotting failed: {} (are python3-matplotlib and python3-h5py "
                                          "installed? bash ci/install-deps.sh)", cmd));

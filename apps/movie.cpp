@@ -31,7 +31,9 @@ void render_movie(const std::filesystem::path& run_h5, const std::filesystem::pa
                                 box.height, config.grains.sizes.mean_diameter, options.fps);
   if (options.until) cmd += fmt::format(" --until {}", *options.until);
   if (options.still_time) cmd += fmt::format(" --still {} '{}'", *options.still_time, options.still_png.string());
-  // Debian's interpreter and ffmpeg: matplotlib's FFMpegWriter pipes the frames to ffmpeg.
+  // Debian's interpreter and ffmpeg: matplotlib's FFMpegWriter pipes the frames to ffmpeg. What
+  // the script says goes to stderr: stdout is the command's own (--json).
+  cmd += " 1>&2";
   if (std::system(cmd.c_str()) != 0)
     throw std::runtime_error(fmt::format("rendering the movie failed: {} (are python3-matplotlib, python3-h5py "
                                          "and ffmpeg installed? bash ci/install-deps.sh)", cmd));

@@ -131,7 +131,9 @@ def main():
 
     if a.still:
         ts = np.array([f[0] for f in frames])
-        draw(int(np.argmin(np.abs(ts - float(a.still[0])))))
+        # Clamped first: for T far beyond the last frame (the command's "last shown" default)
+        # every |ts - T| rounds to T itself, and argmin would pick the first frame.
+        draw(int(np.argmin(np.abs(ts - np.clip(float(a.still[0]), ts[0], ts[-1])))))
         fig.savefig(a.still[1])
     writer = animation.FFMpegWriter(fps=a.fps, codec="libx264", bitrate=-1,
                                     extra_args=["-pix_fmt", "yuv420p", "-crf", "28"])
