@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Every subcommand runs and keeps its documented exit status (issue 17): config --defaults
 # and --check (0; 1 on a bad key), fit, collide, wind, bench, version, prepare-bed (0, and
-# --json parses; 1 on an error), diff (0 equal, 1 past tolerance, 1 with --config-must-match
-# on differing configurations, 2 on an unreadable file or bad option), regression --list,
+# --json parses; 1 on an error), and the numbers of fit (the synthetic Q_s), collide (the
+# restitution asked for), wind (the clear-air log law) and bench (the steps asked for); diff
+# (0 equal, 1 past tolerance, 1 with --config-must-match on differing configurations, 2 on an
+# unreadable file or bad option), regression --list,
 # --jitter (1: the tight tier fails, the physics tier holds) and --update into a scratch folder.
 #   check_cli_smoke.sh <saltation binary> <scratch folder> <reference_data folder>
 set -uo pipefail
@@ -35,6 +37,15 @@ json() {
     failures=$((failures + 1))
   fi
 }
+# physics <name> <python>: the python (asserts on j, the JSON output of <name>) holds.
+physics() {
+  if ! $py -c "import json, math, sys
+j = json.load(open(sys.argv[1]))
+$2" "$1.out"; then
+    echo "FAIL $1: the values above are wrong"
+    failures=$((failures + 1))
+  fi
+}
 
 expect 0 config_defaults "$bin" config --defaults
 grep -q "shear_velocity = 1.2" config_defaults.out || { echo "FAIL config --defaults lacks shear_velocity"; failures=$((failures + 1)); }
@@ -48,13 +59,48 @@ grep -q "did you mean 'wind.shear_velocity'" config_check_bad.err || { echo "FAI
 
 expect 0 version_json "$bin" version --json
 json version_json
-expect 0 collide_json "$bin" collide --json
+# collide: the simulated collision of the mean pair and of a grain with the wall returns the
+# restitution asked for (the numerical calibration), the closed-form damping gives it for a
+# linear spring-dashpot, e = exp(-pi zeta / sqrt(1 - zeta^2)), zeta = gamma / (2 sqrt(k m_eff)),
+# and the collision time is pi / sqrt(k / m_eff - (gamma / (2 m_eff))^2) with m_eff = m/2 of two
+# grains of d = 0.2 mm, 2650 kg/m^3 (the wall: m_eff = m).
+expect 0 collide_json "$bin" collide --restitution 0.8 --wall-restitution 0.7 --json
 json collide_json
+physics collide_json '
+m = math.pi / 6 * 2e-4**3 * 2650.0
+assert math.isclose(j["mean_grain_mass_kg"], m, rel_tol=1e-12), j["mean_grain_mass_kg"]
+e_of = lambda gamma, m_eff: math.exp(-math.pi * (z := gamma / (2 * math.sqrt(m_eff))) / math.sqrt(1 - z * z))
+for key, e, m_eff in (("pair", 0.8, m / 2), ("wall", 0.7, m)):
+    measured = j["restitution_mean_pair" if key == "pair" else "restitution_wall"]["mean"]
+    assert abs(measured - e) < 1e-6, f"{key}: a simulated collision returns e = {measured}, asked {e}"
+    closed = e_of(j[f"{key}_damping_closed_form_kg_per_s"], m_eff)
+    assert math.isclose(closed, e, rel_tol=1e-9), f"{key}: the closed-form damping gives e = {closed}, asked {e}"
+gamma = j["pair_damping_mean_pair_kg_per_s"]
+t_c = math.pi / math.sqrt(1.0 / (m / 2) - (gamma / m) ** 2)
+assert math.isclose(j["collision_time_mean_pair_s"], t_c, rel_tol=1e-9), (j["collision_time_mean_pair_s"], t_c)
+# per-pair restitution: the most unequal pair has it too (to the integrator'"'"'s 1 %)
+assert abs(j["restitution_smallest_largest_pair"]["mean"] - 0.8) < 0.01, j["restitution_smallest_largest_pair"]
+'
+# wind: in clear air Eq. (1) is the log law u = (u*/kappa) ln((z - h)/z_0) (model.md §5) with
+# kappa = 0.4 and z_0 = d/30, d = 0.2 mm, at every height of the profile, above h = 1 mm.
 expect 0 wind "$bin" wind --shear-velocity 1.2
-expect 0 wind_json "$bin" wind --shear-velocity 1.2 --json
+expect 0 wind_json "$bin" wind --shear-velocity 0.8 --bed-height 0.001 --json
 json wind_json
+physics wind_json '
+assert len(j["z"]) == len(j["u"]) == 40 and min(j["z"]) > 0.001, (len(j["z"]), min(j["z"]))
+for z, u in zip(j["z"], j["u"]):
+    law = 0.8 / 0.4 * math.log((z - 0.001) / (2e-4 / 30))
+    assert math.isclose(u, law, rel_tol=1e-12), f"u({z}) = {u}, the log law gives {law}"
+'
+# bench: the steps asked for, and a rate that is particle-steps over the time they took.
 expect 0 bench_json "$bin" bench --grains 200 --steps 200 --threads 1 --json
 json bench_json
+physics bench_json '
+assert j["grains"] == 200 and j["steps"] == 200 and j["threads"] == 1, (j["grains"], j["steps"], j["threads"])
+rate = j["particle_steps_per_s_one_thread"]
+assert rate > 0 and math.isclose(rate, 200 * 200 / j["seconds_one_thread"], rel_tol=1e-9), rate
+assert j["copies_bit_identical"] and j["deep_overlaps"] == 0, (j["copies_bit_identical"], j["deep_overlaps"])
+'
 
 # fit: three synthetic samples of a saturating flux, Q = 0.02 (1 - exp(-t / 0.3)) kg/(m s).
 $py - <<'PY'
@@ -69,6 +115,18 @@ for k in range(3):
 PY
 expect 0 fit_json "$bin" fit sample_0.csv sample_1.csv sample_2.csv --bootstrap 50 --threads 1 --json
 json fit_json
+# Q_s = 0.02 kg/(m s) within its interval and 0.1 %; V = Q/M = 2 m/s exactly; the relaxation
+# distance V tau = 0.6 m within 10 % (the curves' 1 % wiggle biases the fit by 5 %).
+physics fit_json '
+fit, plateau = j["saturation_fit"], j["plateau"]
+q = fit["saturated_flux_kg_per_m_s"]
+assert fit["status"] == "converged" and j["samples"] == 3, (fit["status"], j["samples"])
+assert q["lower95"] <= 0.02 <= q["upper95"] and abs(q["value"] - 0.02) < 2e-5, q
+assert plateau["velocity_m_per_s"]["value"] == 2.0, plateau["velocity_m_per_s"]
+assert abs(plateau["flux_kg_per_m_s"]["value"] - 0.02) < 2e-5, plateau["flux_kg_per_m_s"]
+assert abs(plateau["mass_kg_per_m2"]["value"] - 0.01) < 1e-5, plateau["mass_kg_per_m2"]
+assert abs(fit["saturation_length_m"]["value"] - 0.6) < 0.06, fit["saturation_length_m"]
+'
 expect 1 fit_missing_file "$bin" fit no_such_file.csv  # any command's error: 1 (apps/main.cpp)
 
 # diff on two regression results of one case: equal, then one of them changed.
