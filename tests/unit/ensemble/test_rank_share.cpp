@@ -1,6 +1,7 @@
 // Which rank runs which sample (rank_share.hpp), the default threads of a rank
 // (rank_threads.hpp), and the ranks' outcomes as text (ranked_jobs.hpp).
 #include <gtest/gtest.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <numeric>
@@ -127,6 +128,26 @@ TEST(RankThreads, RanksWithTheSameMaskOnOneHostShareItsCpus) {
 }
 
 TEST(RankThreads, OneProcessUsesItsWholeMask) {
+  // Alone on its host a process takes every CPU of its affinity mask: the whole mask it runs
+  // with, and each smaller mask it is given (set on this thread, which is what
+  // sched_getaffinity(0) reads; restored at the end).
+  cpu_set_t whole;
+  CPU_ZERO(&whole);
+  ASSERT_EQ(sched_getaffinity(0, sizeof whole, &whole), 0);
+  struct Restore {
+    cpu_set_t& mask;
+    ~Restore() { (void)sched_setaffinity(0, sizeof mask, &mask); }
+  } restore{whole};
   SingleProcess one;
-  EXPECT_GE(default_rank_threads(one), 1);
+  EXPECT_EQ(default_rank_threads(one), CPU_COUNT(&whole));
+  std::vector<int> cpus;
+  for (int c = 0; c < CPU_SETSIZE; ++c)
+    if (CPU_ISSET(c, &whole)) cpus.push_back(c);
+  cpu_set_t part;
+  CPU_ZERO(&part);
+  for (std::size_t n = 1; n < cpus.size() && n <= 3; ++n) {
+    CPU_SET(cpus[n - 1], &part);
+    ASSERT_EQ(sched_setaffinity(0, sizeof part, &part), 0);
+    EXPECT_EQ(default_rank_threads(one), static_cast<int>(n)) << "a mask of " << n << " CPUs";
+  }
 }

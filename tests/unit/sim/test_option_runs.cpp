@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "contact/restitution.hpp"
 #include "core/random.hpp"
 #include "io/h5_file.hpp"
 #include "sim/launch.hpp"
@@ -108,13 +109,72 @@ TEST(OptionRuns, WindAndGeometricBedHeightsDriveTheDynamics) {
       for (std::size_t k = 0; k < used.size(); ++k)
         EXPECT_NEAR(used[k], by_definition[k], 0.1 * c.grains.sizes.mean_diameter) << name << " sample " << k;
     }
-    EXPECT_NE(used, solid) << name;  // ...which is not the default's
+    // ...which is not the default's: at every sample the chosen h and the solid-fraction h lie
+    // further apart than the comparison above allows, so that each sample's check tells the two
+    // apart (the geometric h bit for bit: by 0.0007 d to 0.064 d; the wind-based h: 0.30 d to
+    // 0.38 d below it, against 0.1 d allowed).
+    for (std::size_t k = 0; k + 1 < used.size(); ++k) {
+      if (definition == wind::BedHeightDefinition::Geometric)
+        EXPECT_NE(by_definition[k], solid[k]) << name << " sample " << k;
+      else
+        EXPECT_GT(solid[k] - by_definition[k], 0.1 * c.grains.sizes.mean_diameter) << name << " sample " << k;
+    }
     for (const double h : used) {
       EXPECT_GT(h, 0.0) << name;  // inside the bed: above the floor...
       EXPECT_LT(h, top) << name;  // ...and below the launched grains
     }
     std::filesystem::remove_all(dir);
   }
+}
+
+TEST(OptionRuns, TransportBaseBedHeightDrivesTheDynamics) {
+  // bed_height.definition = "transport-base" (docs/transport-base.md): the dynamics' h is the
+  // solid-fraction h raised by transport_base_offset_diameters, bit for bit at every sample on
+  // the bed-height schedule (the final sample holds the h of the last update).
+  auto c = test::small_config();
+  c.bed_height.definition = wind::BedHeightDefinition::TransportBase;
+  c.bed_height.transport_base_offset_diameters = 1.5;  // not the default (2)
+  c.time.bed_height_interval = c.time.sample_interval;
+  const double d = c.grains.sizes.mean_diameter;
+  const auto bed = sim::prepare_bed(c);
+  const auto dir = test::temp_dir();
+  const auto f = io::H5File::open_read(run_to_end(c, bed, dir));
+  const auto used = f.read_vector("/timeseries/bed_height");
+  const auto solid = f.read_vector("/timeseries/bed_height_solid_fraction");
+  ASSERT_GE(used.size(), 3u);
+  for (std::size_t k = 0; k + 1 < used.size(); ++k) EXPECT_EQ(used[k], solid[k] + 1.5 * d) << "sample " << k;
+  EXPECT_NEAR(used.back(), solid.back() + 1.5 * d, 0.1 * d);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(OptionRuns, ClosedFormCalibrationRunsWithTheContinuousTimeDamping) {
+  // contact.calibration = "closed-form" (model.md §2): the simulation's pair and wall damping
+  // are the damped oscillator's, gamma = 2 sqrt(k m)|ln e|/sqrt(pi^2 + ln^2 e) for the mean
+  // pair (m = m_d/2) and the mean grain on the wall (m = m_d), not the numerical calibration's;
+  // with the real integrator at the run's step that damping returns e only to a few per cent
+  // (why "numerical" is the default), and a run with it goes to the end.
+  auto c = test::small_config();
+  c.contact.calibration = contact::Calibration::ClosedForm;
+  const auto bed = sim::prepare_bed(c);
+  const auto s = launched(c, bed);
+  const contact::ContactLaw& law = s.contact_law();
+  const double m = law.mean_grain_mass;
+  const double e = c.contact.restitution, e_w = c.contact.wall_restitution;
+  EXPECT_DOUBLE_EQ(law.mean_pair_damping, contact::damping_for_restitution_reduced_mass(c.contact.stiffness, m / 2, e));
+  EXPECT_DOUBLE_EQ(law.mean_wall_damping,
+                   contact::damping_for_restitution_reduced_mass(c.contact.wall_stiffness, m, e_w));
+  const auto numerical = launched(test::small_config(), bed);
+  EXPECT_GT(std::abs(numerical.contact_law().mean_pair_damping / law.mean_pair_damping - 1.0), 1e-3);
+  const double stepped = contact::restitution_for_damping_numerical_reduced_mass(
+      c.contact.stiffness, m / 2, law.mean_pair_damping, s.time_step(), c.contact.attractive_force);
+  EXPECT_GT(std::abs(stepped - e), 1e-3 * e) << stepped;
+  EXPECT_LT(std::abs(stepped - e), 0.1 * e) << stepped;
+
+  const auto dir = test::temp_dir();
+  const auto f = io::H5File::open_read(run_to_end(c, bed, dir));
+  const auto M = f.read_vector("/timeseries/M_solid_fraction");
+  EXPECT_GT(M.back(), 0.0);  // the launched grains are still aloft at the end
+  std::filesystem::remove_all(dir);
 }
 
 TEST(OptionRuns, UpdateIntervalHoldsTheProfileForTheWholeInterval) {
