@@ -43,6 +43,14 @@ add_test(NAME integration.reproduce_force
                  ${CMAKE_BINARY_DIR}/reproduce-force)
 set_tests_properties(integration.reproduce_force PROPERTIES LABELS integration TIMEOUT 600)
 
+# The reproduce options no other test runs (issue 28 §6): --config, --no-descent,
+# --threshold-fit-max, --json (with figures), --descent-steps/-step-time/-samples, each by its
+# effect on the folder and fits.json. About 15 s, on the tests' small bed.
+add_test(NAME integration.reproduce_flags
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_reproduce_flags.sh $<TARGET_FILE:saltation>
+                 ${CMAKE_BINARY_DIR}/reproduce-flags)
+set_tests_properties(integration.reproduce_flags PROPERTIES LABELS integration TIMEOUT 600)
+
 # A run killed with SIGKILL leaves its checkpoint intact and resumes bit-identically (issue 4).
 add_test(NAME integration.kill_and_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_kill_and_resume.sh $<TARGET_FILE:saltation>
