@@ -22,6 +22,11 @@ namespace {
 RunOutcome run_from(const SimulationConfig& config, const RunOptions& options,
                     const std::function<core::ParticleState()>& initial_state) {
   const auto checkpoint = checkpoint_path(options);
+  // The run starts now, whenever its provenance was made (reproduce makes every sample's when
+  // it plans the sweep): start_time and wall_time are this run's, not its wait in the queue.
+  Provenance provenance = options.provenance;
+  provenance.start_time = utc_now();
+  provenance.started = std::chrono::steady_clock::now();
   Recorder recorder(config);
   std::unique_ptr<Simulation> sim;
   if (options.resume && std::filesystem::exists(checkpoint)) {
@@ -62,7 +67,7 @@ RunOutcome run_from(const SimulationConfig& config, const RunOptions& options,
     if (schedule.snapshots_at(s)) recorder.sample_snapshot(*sim);
     const bool stop = options.stop_requested && options.stop_requested->load();
     if (stop || schedule.checkpoints_at(s)) {
-      save_checkpoint(checkpoint, *sim, recorder, options.provenance);
+      save_checkpoint(checkpoint, *sim, recorder, provenance);
       if (options.checkpointed) options.checkpointed(sim->time());
     }
     if (stop) return RunOutcome::Interrupted;
@@ -77,7 +82,6 @@ RunOutcome run_from(const SimulationConfig& config, const RunOptions& options,
                                    .grains = sim->state().size()});
     }
   }
-  Provenance provenance = options.provenance;
   provenance.end_time = utc_now();
   write_run_output(options.output, *sim, recorder, provenance);
   std::filesystem::remove(checkpoint);

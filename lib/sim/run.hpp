@@ -25,7 +25,7 @@ struct RunOptions {
   std::function<void(const RunProgress&)> progress;   ///< called about once a wall second
   std::function<void(double time)> resumed;       ///< called once with the checkpoint's time [s]
   std::function<void(double time)> checkpointed;  ///< called after each checkpoint is on disk [s]
-  Provenance provenance;
+  Provenance provenance;  ///< the run stamps its own start (start_time, started) and end_time
 };
 
 enum class RunOutcome {

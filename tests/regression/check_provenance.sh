@@ -78,4 +78,22 @@ e = {e["path"]: e for e in json.load(open("diff_all.json"))["entries"]}
 assert "/provenance@wall_time" in e and "/provenance@hostname" in e, "not compared without the default ignores"
 assert e["/provenance@wall_time"]["status"] != "equal", "two runs took exactly the same wall time?"
 '
+# In a sweep each sample's times are its own run's, not the sweep's: one thread runs the
+# samples one after the other, so a sample's wall time is at most the time between the
+# previous sample's file and its own (a wall time measured from when the sweep was planned
+# would also hold the previous samples' runs).
+"$bin" reproduce "${small[@]}" --preset quick --shear-velocities 0.6 --samples 3 --end-time 0.05 --no-dt-check \
+    --set geometry.height_diameters=400.0 --no-descent --no-plots --threads 1 --out sweep > sweep.log 2>&1 || { tail -20 sweep.log; exit 1; }
+/usr/bin/python3 - <<'PY'
+import glob, os
+import h5py
+runs = sorted(glob.glob("sweep/runs/ustar_0.60/*.h5"), key=os.path.getmtime)
+assert len(runs) == 3, runs
+for previous, run in zip(runs, runs[1:]):
+    with h5py.File(run, "r") as f:
+        wall = float(f["provenance"].attrs["wall_time"])
+    between = os.path.getmtime(run) - os.path.getmtime(previous)
+    assert 0.0 < wall <= between, f"{run}: wall_time {wall:.3f} s, but it was written {between:.3f} s after {previous}"
+print("sweep: each sample's wall time is its own run's")
+PY
 echo "provenance OK"
