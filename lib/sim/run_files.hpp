@@ -24,11 +24,13 @@ struct Provenance {
   std::string build_type;
   std::string compile_flags;
   std::string command_line;
+  // seed, hostname and started have default member initializers, so that a designated
+  // initializer may leave them out without -Wmissing-field-initializers.
   std::uint64_t seed = 0;    ///< run.seed of config_toml (every random stream derives from it)
-  std::string hostname;      ///< the machine that wrote the file (host_name())
+  std::string hostname{};    ///< the machine that wrote the file (host_name())
   /// When start_time was taken. /provenance@wall_time is measured from it to the writing of
   /// the file; without it (a Provenance made by hand) wall_time is NaN.
-  std::optional<std::chrono::steady_clock::time_point> started;
+  std::optional<std::chrono::steady_clock::time_point> started{};
   std::string start_time;    ///< ISO 8601, UTC
   std::string end_time;      ///< ISO 8601, UTC (empty while running)
 };
