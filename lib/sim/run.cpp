@@ -23,6 +23,11 @@ namespace {
 RunOutcome run_from(const SimulationConfig& config, const RunOptions& options,
                     const std::function<core::ParticleState()>& initial_state) {
   const auto checkpoint = checkpoint_path(options);
+  // The run starts now, whenever its provenance was made (reproduce makes every sample's when
+  // it plans the sweep): start_time and wall_time are this run's, not its wait in the queue.
+  Provenance provenance = options.provenance;
+  provenance.start_time = utc_now();
+  provenance.started = std::chrono::steady_clock::now();
   Recorder recorder(config);
   std::unique_ptr<Simulation> sim;
   Provenance provenance = options.provenance;  // of the checkpoints and the output

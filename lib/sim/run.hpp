@@ -39,7 +39,8 @@ struct RunOptions {
   std::function<void(double time)> checkpointed;  ///< called after each checkpoint is on disk [s]
   SignalAtTime signal_at;                         ///< tests only
   /// The run's own; its `resumed_from` is ignored (a resumed run takes the checkpoint's and
-  /// adds the time it resumed from).
+  /// adds the time it resumed from). The run stamps its own start (start_time, started) and
+  /// end_time.
   Provenance provenance;
 };
 

@@ -43,6 +43,14 @@ add_test(NAME integration.reproduce_force
                  ${CMAKE_BINARY_DIR}/reproduce-force)
 set_tests_properties(integration.reproduce_force PROPERTIES LABELS integration TIMEOUT 600)
 
+# The reproduce options no other test runs (issue 28 §6): --config, --no-descent,
+# --threshold-fit-max, --json (with figures), --descent-steps/-step-time/-samples, each by its
+# effect on the folder and fits.json. About 15 s, on the tests' small bed.
+add_test(NAME integration.reproduce_flags
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_reproduce_flags.sh $<TARGET_FILE:saltation>
+                 ${CMAKE_BINARY_DIR}/reproduce-flags)
+set_tests_properties(integration.reproduce_flags PROPERTIES LABELS integration TIMEOUT 600)
+
 # A run killed with SIGKILL leaves its checkpoint intact and resumes bit-identically (issue 4).
 add_test(NAME integration.kill_and_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_kill_and_resume.sh $<TARGET_FILE:saltation>
@@ -74,6 +82,22 @@ add_test(NAME integration.version_commit
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_version_commit.sh $<TARGET_FILE:saltation>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(integration.version_commit PROPERTIES LABELS integration SKIP_RETURN_CODE 77)
+
+# What prepare-bed and run record under /provenance (issue 28 §4): the commit of `version
+# --json`, the seed of --set run.seed, the host name, a sane wall time; diff ignores what
+# differs from run to run. Seconds, on the tests' small bed.
+add_test(NAME integration.provenance
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_provenance.sh $<TARGET_FILE:saltation>
+                 ${CMAKE_BINARY_DIR}/provenance-check)
+set_tests_properties(integration.provenance PROPERTIES LABELS integration TIMEOUT 300)
+
+# Every numeric key's range through `config --check`, with bounds written down independently of
+# lib/sim/config_ranges.cpp (issue 28 §5): refused just outside naming the key, accepted at a
+# closed bound; and bad values given to run, prepare-bed and reproduce write nothing. Seconds.
+add_test(NAME integration.config_bounds
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_config_bounds.py $<TARGET_FILE:saltation>
+                 ${CMAKE_BINARY_DIR}/config-bounds)
+set_tests_properties(integration.config_bounds PROPERTIES LABELS integration TIMEOUT 300)
 
 # One test per case of `saltation regression` (apps/regression_cases.cpp): each computes its
 # case and compares it with reference_data/<case>.h5 on the tight and the physics tier. The

@@ -362,16 +362,21 @@ TEST(Run, TheRunFileHoldsTheDocumentedProvenance) {
   EXPECT_EQ(f.attribute_string("/provenance", "build_type"), "Release");
   EXPECT_EQ(f.attribute_string("/provenance", "compile_flags"), "-O2");
   EXPECT_EQ(f.attribute_string("/provenance", "command_line"), "saltation run x.toml");
-  EXPECT_EQ(f.attribute_string("/provenance", "start_time"), "2026-01-02T03:04:05Z");
-  // The run stamps its end: ISO 8601 UTC, not before the start.
+  // The run stamps its own start and end (issue 28 §4: a sample's wall time is its own run's,
+  // not its wait in the queue): ISO 8601 UTC, after the time it was given, start <= end.
+  const std::regex iso("[0-9]{4}-[0-9]{2}-[0-9]{2}T[0-9]{2}:[0-9]{2}:[0-9]{2}Z");
+  const std::string start = f.attribute_string("/provenance", "start_time");
   const std::string end = f.attribute_string("/provenance", "end_time");
-  EXPECT_TRUE(std::regex_match(end, std::regex("[0-9]{4}-[0-9]{2}-[0-9]{2}T[0-9]{2}:[0-9]{2}:[0-9]{2}Z"))) << end;
-  EXPECT_GT(end, std::string("2026-01-02T03:04:05Z"));
+  EXPECT_TRUE(std::regex_match(start, iso)) << start;
+  EXPECT_TRUE(std::regex_match(end, iso)) << end;
+  EXPECT_GT(start, std::string("2026-01-02T03:04:05Z"));
+  EXPECT_LE(start, end);
   EXPECT_EQ(f.list("/provenance"), (std::vector<std::string>{"config"}));
   auto attributes = f.list_attributes("/provenance");
   std::sort(attributes.begin(), attributes.end());
   EXPECT_EQ(attributes, (std::vector<std::string>{"build_type", "command_line", "compile_flags", "compiler",
-                                                  "end_time", "git_commit", "start_time", "version"}));
+                                                  "end_time", "git_commit", "hostname", "seed", "start_time",
+                                                  "version", "wall_time"}));
   EXPECT_EQ(f.attribute_string("/", "kind"), "saltation-run");
   std::filesystem::remove_all(dir);
 }
