@@ -25,13 +25,12 @@ RunOutcome run_from(const SimulationConfig& config, const RunOptions& options,
   const auto checkpoint = checkpoint_path(options);
   // The run starts now, whenever its provenance was made (reproduce makes every sample's when
   // it plans the sweep): start_time and wall_time are this run's, not its wait in the queue.
-  Provenance provenance = options.provenance;
+  Provenance provenance = options.provenance;  // of the checkpoints and the output
   provenance.start_time = utc_now();
   provenance.started = std::chrono::steady_clock::now();
+  provenance.resumed_from.clear();
   Recorder recorder(config);
   std::unique_ptr<Simulation> sim;
-  Provenance provenance = options.provenance;  // of the checkpoints and the output
-  provenance.resumed_from.clear();
   if (options.resume && std::filesystem::exists(checkpoint)) {
     Checkpoint c = load_checkpoint(checkpoint);
     if (c.config_toml != options.provenance.config_toml) {

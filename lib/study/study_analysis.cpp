@@ -210,7 +210,9 @@ void write_point(const std::filesystem::path& file, const ShearPoint& sp, const 
     for (std::size_t r = 0; r < p.replicates.size(); ++r)
       for (std::size_t q = 0; q < kQuantities.size(); ++q)
         reps(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(q)) = p.replicates[r][q];
-    f.write_matrix(g + "/replicates", reps, {.compression = io::Compression::gzip});
+    io::DatasetOptions gzip;
+    gzip.compression = io::Compression::gzip;
+    f.write_matrix(g + "/replicates", reps, gzip);
     f.set_attribute(g, "flux_se", p.flux_se);
     f.set_attribute(g, "mass_se", p.mass_se);
     f.set_attribute(g, "samples", p.samples);
