@@ -9,7 +9,8 @@ foreach(component IN LISTS SALTATION_COMPONENTS)
     target_link_libraries(saltation PRIVATE saltation::${component})
   endif()
 endforeach()
-target_link_libraries(saltation PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+# The benchmarks' library (bench/CMakeLists.txt) for `saltation bench`.
+target_link_libraries(saltation PRIVATE saltation::bench CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
                       tomlplusplus::tomlplusplus Threads::Threads)
 # Provenance compiled into the program (outputs record it). The commit is read at every
 # build by cmake/git_commit.cmake into generated/git_commit.hpp.

@@ -7,8 +7,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <latch>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -17,26 +15,14 @@
 #include "bench_state.hpp"
 #include "command_registry.hpp"
 #include "config_file.hpp"
-#include "core/random.hpp"
-#include "integrate/granular_bed.hpp"
-#include "lammps_data.hpp"
 
 namespace {
 using namespace saltation;
-using app::BenchParams;
-
-constexpr double d = 200e-6;  // mean diameter [m] (model.md §1)
 
 struct BenchOptions {
-  std::string lammps_data;
+  bench::GranularSpec granular;
   std::uint64_t steps = 20000;
   unsigned threads = std::max(1u, std::thread::hardware_concurrency());
-  std::string params;  // "" = lammps for a data file, production otherwise
-  std::size_t grains = 1410;
-  std::size_t launch = 0;
-  double skin_diameters = 0.2;
-  double settle_time = 1.0;  // [s]
-  std::uint64_t seed = 1;
   bool json = false;
   // --state saturated
   std::string state = "granular";
@@ -46,89 +32,13 @@ struct BenchOptions {
   double spin_up = 0.5;  // [s] from the launch: transport at 1.8 m/s saturates within ~0.3 s
 };
 
-// Re-launches the `count` highest grains 2-72 d above the bed at v = (1.9, 0, -0.5) m/s
-// (what ../shared/bench/lammps/in.prep does), placed without overlap.
-void launch_highest(core::ParticleState& s, const core::PeriodicBox& box, std::size_t count,
-                    core::Rng& rng) {
-  std::vector<Eigen::Index> order(static_cast<std::size_t>(s.position.cols()));
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<Eigen::Index>(i);
-  std::sort(order.begin(), order.end(),
-            [&](Eigen::Index a, Eigen::Index b) { return s.position(2, a) > s.position(2, b); });
-  count = std::min(count, order.size());
-  const double surface = count < order.size() ? s.position(2, order[count]) : 0.0;
-  for (std::size_t k = 0; k < count; ++k) {
-    const Eigen::Index i = order[k];
-    for (int attempt = 0;; ++attempt) {
-      const Eigen::Vector3d x(core::uniform(rng, 0, box.length_x), core::uniform(rng, 0, box.length_y),
-                              surface + core::uniform(rng, 2.0, 72.0) * d);
-      bool free = true;
-      for (Eigen::Index j = 0; j < s.position.cols() && free; ++j)
-        free = j == i || box.minimum_image(x - s.position.col(j)).norm() > s.radius[i] + s.radius[j];
-      if (free) {
-        s.position.col(i) = x;
-        s.velocity.col(i) = Eigen::Vector3d(1.9, 0.0, -0.5);
-        break;
-      }
-      if (attempt > 100000) throw std::runtime_error("bench: no free place to launch a grain");
-    }
-  }
-}
-
-app::BenchSetup make_setup(const BenchOptions& o) {
-  app::BenchSetup setup;
-  setup.skin = o.skin_diameters * d;
-  const std::map<std::string, BenchParams> names{{"lammps", BenchParams::Lammps},
-                                                 {"production", BenchParams::Production}};
-  std::string params = o.params;
-  if (params.empty()) params = o.lammps_data.empty() ? "production" : "lammps";
-  const BenchParams which = names.at(params);
-  if (!o.lammps_data.empty()) {
-    app::LammpsData data = app::read_lammps_data(o.lammps_data);
-    setup.box = data.box;
-    setup.state = std::move(data.state);
-    // LAMMPS calibrates gamma_n for the mean pair of d = 200 um (params.lmp: mref).
-    set_bench_law(setup, which, core::sphere_mass(d, 2650.0), setup.state.mass.minCoeff());
-    setup.source = o.lammps_data;
-    return setup;
-  }
-  setup.box = core::PeriodicBox{.length_x = 50 * d, .length_y = 7.5 * d, .height = 400 * d};
-  integrate::BedParams bed;
-  bed.grains = o.grains;
-  bed.skin = setup.skin;
-  bed.max_settle_time = o.settle_time;
-  const double d_min = d * (1.0 - bed.sizes.max_deviation());
-  set_bench_law(setup, which, core::sphere_mass(d, bed.density), core::sphere_mass(d_min, bed.density));
-  core::Rng rng(o.seed);
-  integrate::SettledBed settled = integrate::rain_and_settle(setup.box, setup.law, setup.time_step, bed, rng);
-  setup.state = std::move(settled.state);
-  launch_highest(setup.state, setup.box, o.launch, rng);
-  setup.source = fmt::format("bed of {} grains settled here for {:.3f} s (KE/(N m g d) = {:.2g}), "
-                             "{} highest re-launched, seed {}",
-                             o.grains, settled.settle_time, settled.kinetic_energy_ratio, o.launch, o.seed);
-  return setup;
-}
-
 void run_bench(const BenchOptions& o) {
-  const app::BenchSetup setup = make_setup(o);
+  const bench::BenchSetup setup = bench::make_granular_setup(o.granular);
   const double n = static_cast<double>(setup.state.size());
-  const app::BenchRun one = app::run_bench_copy(setup, o.steps);
-  std::vector<app::BenchRun> runs(o.threads);
-  {
-    std::latch start(static_cast<std::ptrdiff_t>(o.threads));
-    std::vector<std::thread> pool;
-    for (unsigned t = 0; t < o.threads; ++t)
-      pool.emplace_back([&, t] {
-        start.arrive_and_wait();
-        runs[t] = app::run_bench_copy(setup, o.steps);
-      });
-    for (auto& th : pool) th.join();
-  }
-  double slowest = 0.0;
-  bool identical = true;
-  for (const auto& r : runs) {
-    slowest = std::max(slowest, r.seconds);
-    identical = identical && r.position_checksum == one.position_checksum;
-  }
+  const bench::GranularBench ran = bench::run_granular_bench(setup, o.steps, o.threads);
+  const bench::BenchRun& one = ran.one;
+  const double slowest = ran.slowest_copy_seconds();
+  const bool identical = ran.copies_identical();
   const double steps = static_cast<double>(o.steps);
   const double rate_one = n * steps / one.seconds;
   const double rate_all = static_cast<double>(o.threads) * n * steps / slowest;
@@ -186,11 +96,10 @@ void run_saturated_bench(const BenchOptions& o) {
   for (const double u : o.shear_velocities) {
     const sim::SimulationConfig config =
         app::config_from("", {fmt::format("wind.shear_velocity={}", u)});
-    const auto file = std::filesystem::path(o.states_dir) /
-                      fmt::format("saturated_u{:.2f}_spinup{:g}s.h5", u, o.spin_up);
-    const app::SaturatedState state =
-        app::saturated_state(config, o.bed, file, o.spin_up, app::make_provenance(config));
-    const app::SaturatedRun r = app::run_saturated_copy(state, o.steps);
+    const auto file = bench::saturated_state_file(o.states_dir, u, o.spin_up);
+    const bench::SaturatedState state =
+        bench::saturated_state(config, o.bed, file, o.spin_up, app::make_provenance(config));
+    const bench::SaturatedRun r = bench::run_saturated_copy(state, o.steps);
     const double ps = static_cast<double>(r.grains) * static_cast<double>(r.steps);
     const nlohmann::json j{{"shear_velocity_m_per_s", u},
                            {"state_file", state.file.string()},
@@ -226,22 +135,22 @@ void register_bench(CLI::App& parent) {
   auto* cmd = parent.add_subcommand("bench", "Particle-steps per second of the granular core "
                                              "(gravity + contacts, no wind)");
   auto o = std::make_shared<BenchOptions>();
-  cmd->add_option("--lammps-data", o->lammps_data,
+  cmd->add_option("--lammps-data", o->granular.lammps_data,
                   "start state: LAMMPS data file (atom style sphere), e.g. ../shared/bench/lammps/bench.data");
   cmd->add_option("--steps", o->steps, "steps to time")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--threads", o->threads, "concurrent copies for the all-cores figure")
       ->capture_default_str()->check(CLI::Range(1u, 1024u));
-  cmd->add_option("--params", o->params,
+  cmd->add_option("--params", o->granular.params,
                   "lammps (the LAMMPS bench's contacts and dt) | production (the model's defaults); "
                   "default: lammps with --lammps-data, production otherwise")
       ->check(CLI::IsMember({"lammps", "production"}));
-  cmd->add_option("--grains", o->grains, "grains of a bed settled here")->capture_default_str();
-  cmd->add_option("--launch", o->launch, "re-launch this many of the highest grains (own bed)")
+  cmd->add_option("--grains", o->granular.grains, "grains of a bed settled here")->capture_default_str();
+  cmd->add_option("--launch", o->granular.launch, "re-launch this many of the highest grains (own bed)")
       ->capture_default_str();
-  cmd->add_option("--skin", o->skin_diameters, "Verlet skin [d]")->capture_default_str()
+  cmd->add_option("--skin", o->granular.skin_diameters, "Verlet skin [d]")->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--settle-time", o->settle_time, "max settling time of an own bed [s]")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "seed of an own bed")->capture_default_str();
+  cmd->add_option("--settle-time", o->granular.settle_time, "max settling time of an own bed [s]")->capture_default_str();
+  cmd->add_option("--seed", o->granular.seed, "seed of an own bed")->capture_default_str();
   cmd->add_option("--state", o->state,
                   "granular (a bed or --lammps-data, no wind) | saturated (the production step: "
                   "default configuration, wind on, from a stored saturated state)")

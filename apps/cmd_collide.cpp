@@ -3,75 +3,32 @@
 // wall bounces (real force loops and integrator), so anyone can check the calibration.
 #include <fmt/core.h>
 
-#include <algorithm>
 #include <map>
 #include <nlohmann/json.hpp>
 
 #include "command_registry.hpp"
 #include "contact/contact_law.hpp"
-#include "contact/restitution.hpp"
-#include "core/particle_state.hpp"
 #include "integrate/collision_check.hpp"
-#include "integrate/verlet.hpp"
 
 namespace {
 using namespace saltation;
 
 struct CollideOptions {
-  contact::ContactParams contact;
-  int steps_per_collision = 30;
-  double mean_diameter = 200e-6;   // [m]
-  double min_diameter_ratio = 0.7;  // smallest grain / d: sets the time step (model.md §1)
-  double density = 2650.0;         // [kg/m^3]
-  double time_step = 0.0;          // [s]; 0 = derive from steps_per_collision
-  int phases = 16;
+  integrate::CalibrationCheckInput check;
   bool json = false;
 };
 
-struct Spread {
-  double mean = 0.0, min = 1e300, max = -1e300, contact_time = 0.0, max_overlap = 0.0;
-};
-
-template <class Measure>
-Spread over_phases(int phases, Measure measure) {
-  Spread s;
-  for (int k = 0; k < phases; ++k) {
-    const integrate::MeasuredCollision c = measure((k + 0.5) / phases);
-    s.mean += c.restitution / phases;
-    s.contact_time += c.contact_time / phases;
-    s.min = std::min(s.min, c.restitution);
-    s.max = std::max(s.max, c.restitution);
-    s.max_overlap = std::max(s.max_overlap, c.max_overlap_ratio);
-  }
-  return s;
-}
-
-void run_collide(const CollideOptions& o) {
-  const double m_mean = core::sphere_mass(o.mean_diameter, o.density);
-  const double m_min = core::sphere_mass(o.min_diameter_ratio * o.mean_diameter, o.density);
-  const double dt = o.time_step > 0.0 ? o.time_step
-                                      : integrate::time_step_for(o.contact, m_min, o.steps_per_collision);
-  const contact::ContactLaw law = contact::make_contact_law(o.contact, dt, m_mean);
-  const double m_pair = 0.5 * m_mean;
-  const double tc_pair = contact::collision_time_reduced_mass(o.contact.stiffness, m_pair, law.mean_pair_damping);
-  const double tc_wall = contact::collision_time_reduced_mass(o.contact.wall_stiffness, m_mean, law.mean_wall_damping);
-  const double d = o.mean_diameter;
-  const Spread pair = over_phases(o.phases, [&](double phase) {
-    return integrate::measure_binary_collision(law, dt, d, d, o.density, Eigen::Vector3d::UnitZ(), 1.0, phase);
-  });
-  const Spread wall = over_phases(o.phases, [&](double phase) {
-    return integrate::measure_wall_bounce(law, dt, d, o.density, 1.0, phase);
-  });
-  const Spread small_large = over_phases(o.phases, [&](double phase) {
-    return integrate::measure_binary_collision(law, dt, o.min_diameter_ratio * d,
-                                               (2.0 - o.min_diameter_ratio) * d, o.density,
-                                               Eigen::Vector3d::UnitZ(), 1.0, phase);
-  });
-  const double closed_pair = contact::damping_for_restitution_reduced_mass(o.contact.stiffness, m_pair, o.contact.restitution);
-  const double closed_wall = contact::damping_for_restitution_reduced_mass(o.contact.wall_stiffness, m_mean, o.contact.wall_restitution);
+void run_collide(const CollideOptions& options) {
+  const integrate::CalibrationCheckInput& o = options.check;
+  const integrate::CalibrationCheck r = integrate::check_calibration(o);
+  const double dt = r.time_step, m_mean = r.mean_grain_mass, tc_pair = r.collision_time_pair,
+               tc_wall = r.collision_time_wall, closed_pair = r.closed_form_pair_damping,
+               closed_wall = r.closed_form_wall_damping;
+  const contact::ContactLaw& law = r.law;
+  const integrate::RestitutionSpread &pair = r.mean_pair, &wall = r.wall, &small_large = r.small_large;
   const auto& c = o.contact;
-  if (o.json) {
-    auto spread = [](const Spread& s) {
+  if (options.json) {
+    auto spread = [](const integrate::RestitutionSpread& s) {
       return nlohmann::json{{"mean", s.mean}, {"min", s.min}, {"max", s.max},
                             {"contact_time_s", s.contact_time}, {"max_overlap_ratio", s.max_overlap}};
     };
@@ -114,7 +71,7 @@ void run_collide(const CollideOptions& o) {
              law.mean_wall_damping, closed_wall, law.mean_wall_damping / closed_wall);
   fmt::print("collision time:      mean pair {:.4g} s, wall {:.4g} s (closed form at that damping)\n",
              tc_pair, tc_wall);
-  auto line = [&](const char* what, const Spread& s, double target) {
+  auto line = [&](const char* what, const integrate::RestitutionSpread& s, double target) {
     fmt::print("{:<28} e = {:.5f} (target {:.4f}; over {} entry phases {:.5f} .. {:.5f}); "
                "contact {:.4g} s, max overlap {:.3f} d\n",
                what, s.mean, target, o.phases, s.min, s.max, s.contact_time, s.max_overlap);
@@ -130,7 +87,8 @@ void run_collide(const CollideOptions& o) {
 void register_collide(CLI::App& parent) {
   auto* cmd = parent.add_subcommand("collide", "Check the restitution calibration: damping, "
                                                "collision time and simulated restitution");
-  auto o = std::make_shared<CollideOptions>();
+  auto options = std::make_shared<CollideOptions>();
+  auto* o = &options->check;
   auto& c = o->contact;
   cmd->add_option("--stiffness", c.stiffness, "k [N/m]")->capture_default_str();
   cmd->add_option("--restitution", c.restitution, "e, grain-grain")->capture_default_str();
@@ -163,8 +121,8 @@ void register_collide(CLI::App& parent) {
       {"numerical", contact::Calibration::Numerical}, {"closed-form", contact::Calibration::ClosedForm}};
   cmd->add_option("--calibration", c.calibration, "numerical | closed-form")
       ->transform(CLI::CheckedTransformer(calibrations, CLI::ignore_case));
-  cmd->add_flag("--json", o->json, "Print as JSON");
-  cmd->callback([o] { run_collide(*o); });
+  cmd->add_flag("--json", options->json, "Print as JSON");
+  cmd->callback([options] { run_collide(*options); });
 }
 const saltation::app::CommandRegistration reg{"collide", register_collide};
 }  // namespace

@@ -13,9 +13,9 @@
 
 #include "analysis/plateau.hpp"
 #include "analysis/saturation_fit.hpp"
+#include "analysis/transport_input.hpp"
 #include "app_support.hpp"
 #include "command_registry.hpp"
-#include "fit_input.hpp"
 
 namespace {
 
@@ -42,8 +42,8 @@ nlohmann::json to_json(const Estimate& e) {
 
 void run_fit(const FitArgs& a) {
   std::vector<TransportSeries> samples;
-  for (const auto& f : a.files) samples.push_back(saltation::app::read_transport_series(f));
-  const auto dropped = saltation::app::drop_rows_without_mass(samples);
+  for (const auto& f : a.files) samples.push_back(read_transport_series(f));
+  const auto dropped = drop_rows_without_mass(samples);
   const std::string dropped_text =
       dropped.count == 0 ? std::string()
                          : fmt::format("dropped {} row(s) with M = 0 (V = Q/M undefined there), t = {:.4g} .. {:.4g} s",

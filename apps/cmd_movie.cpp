@@ -28,7 +28,7 @@ void register_movie(CLI::App& parent) {
   cmd->add_option("--still-time", args->still_time, "Time of that frame [s] (default: the last shown)");
   cmd->add_flag("--json", args->json, "Print what was written as JSON");
   cmd->callback([args] {
-    saltation::app::MovieOptions options;
+    saltation::reproduction::MovieOptions options;
     if (args->until > 0.0) options.until = args->until;
     options.fps = args->fps;
     if (!args->still_png.empty()) {

@@ -1,4 +1,4 @@
-// `saltation regression`: computes the regression cases (regression_cases.cpp) and compares
+// `saltation regression`: computes the regression cases (lib/regression) and compares
 // each with reference_data/<case>.h5 on the tight and the physics tier (issue 7).
 // `--update` is the one explicit way to regenerate the references; it records provenance
 // in every reference file and in reference_data/README.md. CI never passes it.
@@ -8,14 +8,11 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,20 +20,17 @@
 #include "app_support.hpp"
 #include "command_registry.hpp"
 #include "config_file.hpp"
-#include "io/h5_file.hpp"
-#include "regression_cases.hpp"
-#include "regression_compare.hpp"
+#include "io/file_diff.hpp"
+#include "regression/runner.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 namespace io = saltation::io;
-namespace rg = saltation::app::regression;
+namespace rg = saltation::regression;
 
 constexpr int kExitFailed = 1;
 constexpr int kExitError = 2;
-constexpr const char* kProvenanceBegin = "<!-- provenance:begin (written by saltation regression --update) -->";
-constexpr const char* kProvenanceEnd = "<!-- provenance:end -->";
 
 struct RegressionArgs {
   std::vector<std::string> cases;
@@ -74,40 +68,17 @@ std::string git_commit_now() {
   return commit;
 }
 
-saltation::sim::SimulationConfig config_for(const std::vector<std::string>& settings,
-                                            const std::vector<std::string>& overrides, const std::string& what) {
-  std::vector<std::string> all = settings;
-  all.insert(all.end(), overrides.begin(), overrides.end());
-  return saltation::app::parse_config("", what, all);
-}
-
-saltation::sim::Provenance provenance_for(const saltation::sim::SimulationConfig& config, bool update) {
-  saltation::sim::Provenance p = saltation::app::make_provenance(config);
-  if (update) p.git_commit = git_commit_now();
-  return p;
-}
-
-const rg::RegressionCase& find_case(const std::string& name) {
-  for (const auto& c : rg::all_cases())
-    if (c.name == name) return c;
-  std::string known;
-  for (const auto& c : rg::all_cases()) known += (known.empty() ? "" : ", ") + c.name;
-  throw std::invalid_argument(fmt::format("--case '{}': no such case (known: {})", name, known));
-}
-
-void ensure_inputs(const fs::path& inputs_dir, bool regenerate, bool update) {
-  for (const auto& input : rg::stored_inputs()) {
-    const fs::path path = inputs_dir / input.file;
-    if (fs::exists(path) && !regenerate) continue;
-    if (!update)
-      throw std::runtime_error(fmt::format("stored input {} is missing: run `saltation regression --update` "
-                                           "(it creates missing inputs) or restore it from git",
-                                           path.string()));
-    fs::create_directories(inputs_dir);
-    const auto config = config_for(input.settings, {}, input.file);
-    input.create(config, provenance_for(config, true), path);
-    fmt::print(stderr, "regression: wrote input {}\n", path.string());
-  }
+// The configurations (the TOML face is the program's) and provenance the cases get; under
+// --update the commit is the source tree's now.
+rg::Environment environment_of(bool update) {
+  return {.config_of = [](const std::vector<std::string>& overrides, const std::string& source) {
+            return saltation::app::parse_config("", source, overrides);
+          },
+          .provenance_of = [update](const saltation::sim::SimulationConfig& config) {
+            saltation::sim::Provenance p = saltation::app::make_provenance(config);
+            if (update) p.git_commit = git_commit_now();
+            return p;
+          }};
 }
 
 // ---- output ----
@@ -196,98 +167,6 @@ nlohmann::json tier_json(const rg::TierResult& t) {
           {"entries", entries}};
 }
 
-// ---- provenance table of reference_data/README.md ----
-
-std::string attribute_or(const io::H5File& f, const std::string& name) {
-  if (!f.has_attribute("/provenance", name)) return "?";
-  std::string value = f.attribute_string("/provenance", name);
-  value.erase(0, value.find_first_not_of(' '));  // flags start with a space when CMAKE_CXX_FLAGS is empty
-  return value;
-}
-
-void write_readme_provenance(const fs::path& reference_dir) {
-  std::ostringstream table;
-  table << kProvenanceBegin << "\n\n";
-  table << "| file | git commit | generated (UTC) | compiler | build type | flags |\n";
-  table << "|---|---|---|---|---|---|\n";
-  auto row = [&](const fs::path& file) {
-    if (!fs::exists(file)) return;
-    const io::H5File f = io::H5File::open_read(file);
-    table << fmt::format("| `{}` | {} | {} | {} | {} | `{}` |\n", fs::relative(file, reference_dir).string(),
-                         attribute_or(f, "git_commit"), attribute_or(f, "start_time"), attribute_or(f, "compiler"),
-                         attribute_or(f, "build_type"), attribute_or(f, "compile_flags"));
-  };
-  for (const auto& c : rg::all_cases()) row(reference_dir / (c.name + ".h5"));
-  for (const auto& i : rg::stored_inputs()) row(reference_dir / "inputs" / i.file);
-  table << "\n" << kProvenanceEnd;
-
-  const fs::path readme = reference_dir / "README.md";
-  std::string text;
-  if (std::ifstream in(readme); in) {
-    std::ostringstream s;
-    s << in.rdbuf();
-    text = s.str();
-  }
-  const auto begin = text.find(kProvenanceBegin);
-  const auto end = text.find(kProvenanceEnd);
-  if (begin != std::string::npos && end != std::string::npos && end > begin)
-    text.replace(begin, end + std::string(kProvenanceEnd).size() - begin, table.str());
-  else
-    text += "\n## Provenance of the stored files\n\n" + table.str() + "\n";
-  const fs::path tmp = readme.string() + ".partial";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
-  }
-  fs::rename(tmp, readme);
-}
-
-// ---- running ----
-
-struct CaseOutcome {
-  std::string name;
-  double seconds = 0.0;
-  std::string error;
-  rg::TierResult tight, physics;
-  [[nodiscard]] bool passed() const { return error.empty() && tight.passed && physics.passed; }
-};
-
-CaseOutcome run_case(const rg::RegressionCase& c, const RegressionArgs& args) {
-  CaseOutcome outcome;
-  outcome.name = c.name;
-  const auto start = std::chrono::steady_clock::now();
-  try {
-    const fs::path ref_dir = args.reference_dir;
-    rg::CaseContext ctx{.config = config_for(c.settings, args.overrides, c.name),
-                        .provenance = {},
-                        .inputs_dir = ref_dir / "inputs",
-                        .work_dir = fs::path(args.out) / c.name,
-                        .jitter = args.jitter};
-    ctx.provenance = provenance_for(ctx.config, args.update);
-    fs::remove_all(ctx.work_dir);
-    fs::create_directories(ctx.work_dir);
-    const fs::path result = fs::path(args.out) / (c.name + ".h5");
-    c.compute(ctx, result);
-    const fs::path reference = ref_dir / (c.name + ".h5");
-    if (args.update) {
-      const fs::path tmp = reference.string() + ".partial";
-      fs::copy_file(result, tmp, fs::copy_options::overwrite_existing);
-      fs::rename(tmp, reference);
-    } else {
-      if (!fs::exists(reference))
-        throw std::runtime_error(fmt::format("reference {} is missing (create it with `saltation regression "
-                                             "--update --case {}`)", reference.string(), c.name));
-      outcome.tight = rg::compare_tight(result, reference);
-      outcome.physics = rg::compare_physics(result, reference, c.physics);
-    }
-  } catch (const std::exception& e) {
-    outcome.error = e.what();
-  }
-  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return outcome;
-}
-
 void run_regression(RegressionArgs args) {
   if (args.list) {
     for (const auto& c : rg::all_cases()) fmt::print("{:<18} {}\n", c.name, c.description);
@@ -298,22 +177,27 @@ void run_regression(RegressionArgs args) {
                        "it cannot be combined with --set or --jitter\n");
     throw CLI::RuntimeError(kExitError);
   }
+  const rg::Environment environment = environment_of(args.update);
   std::vector<const rg::RegressionCase*> selected;
   try {
     if (args.cases.empty())
       for (const auto& c : rg::all_cases()) selected.push_back(&c);
-    for (const auto& name : args.cases) selected.push_back(&find_case(name));
-    ensure_inputs(fs::path(args.reference_dir) / "inputs", args.regenerate_inputs, args.update);
+    for (const auto& name : args.cases) selected.push_back(&rg::find_case(name));
+    for (const auto& written : rg::ensure_inputs(fs::path(args.reference_dir) / "inputs", args.regenerate_inputs,
+                                                 args.update, environment))
+      fmt::print(stderr, "regression: wrote input {}\n", written.string());
     fs::create_directories(args.out);
   } catch (const std::exception& e) {
     fmt::print(stderr, "saltation regression: {}\n", e.what());
     throw CLI::RuntimeError(kExitError);
   }
 
-  std::vector<CaseOutcome> outcomes;
+  const rg::RunOptions options{.reference_dir = args.reference_dir, .out = args.out, .overrides = args.overrides,
+                               .jitter = args.jitter, .update = args.update};
+  std::vector<rg::CaseOutcome> outcomes;
   for (const auto* c : selected) {
-    outcomes.push_back(run_case(*c, args));
-    const CaseOutcome& o = outcomes.back();
+    outcomes.push_back(rg::run_case(*c, options, environment));
+    const rg::CaseOutcome& o = outcomes.back();
     if (args.json) continue;
     if (!o.error.empty()) {
       fmt::print("{:<18} ERROR ({:.1f} s): {}\n", o.name, o.seconds, o.error);
@@ -334,7 +218,7 @@ void run_regression(RegressionArgs args) {
       }
     }
   }
-  if (args.update) write_readme_provenance(args.reference_dir);
+  if (args.update) rg::write_readme_provenance(args.reference_dir);
 
   const bool error = std::any_of(outcomes.begin(), outcomes.end(), [](const auto& o) { return !o.error.empty(); });
   const bool failed = std::any_of(outcomes.begin(), outcomes.end(), [](const auto& o) { return !o.passed(); });

@@ -1,5 +1,5 @@
 // Kernel benchmarks on the LAMMPS benchmark state (kn = 2000 N/m, dt = 2e-7 s, normal-only,
-// LAMMPS's damping; see apps/bench_state.hpp) and on a small production-parameter bed.
+// LAMMPS's damping; see bench/bench_state.hpp) and on a small production-parameter bed.
 // Items processed = grains (or candidate pairs for the pair loop), so the rates compare
 // directly with `saltation bench`'s particle-steps/s.
 #include <benchmark/benchmark.h>
@@ -18,15 +18,15 @@
 namespace {
 using namespace saltation;
 
-const app::BenchSetup& lammps_setup() {
-  static const app::BenchSetup setup = [] {
+const bench::BenchSetup& lammps_setup() {
+  static const bench::BenchSetup setup = [] {
     const char* env = std::getenv("SALTATION_BENCH_DATA");
-    app::LammpsData data = app::read_lammps_data(env ? env : SALTATION_DEFAULT_BENCH_DATA);
-    app::BenchSetup s;
+    bench::LammpsData data = bench::read_lammps_data(env ? env : SALTATION_DEFAULT_BENCH_DATA);
+    bench::BenchSetup s;
     s.box = data.box;
     s.state = std::move(data.state);
     s.skin = 0.2 * 200e-6;
-    app::set_bench_law(s, app::BenchParams::Lammps, core::sphere_mass(200e-6, 2650.0),
+    bench::set_bench_law(s, bench::BenchParams::Lammps, core::sphere_mass(200e-6, 2650.0),
                        s.state.mass.minCoeff());
     return s;
   }();
@@ -34,12 +34,12 @@ const app::BenchSetup& lammps_setup() {
 }
 
 // A 300-grain bed settled with the production contacts (k = 1 N/m, overlaps ~20 % d).
-const app::BenchSetup& production_setup() {
-  static const app::BenchSetup setup = [] {
-    app::BenchSetup s;
+const bench::BenchSetup& production_setup() {
+  static const bench::BenchSetup setup = [] {
+    bench::BenchSetup s;
     s.box = core::PeriodicBox{.length_x = 4e-3, .length_y = 1.5e-3, .height = 0.08};
     s.skin = 0.2 * 200e-6;
-    app::set_bench_law(s, app::BenchParams::Production, core::sphere_mass(200e-6, 2650.0),
+    bench::set_bench_law(s, bench::BenchParams::Production, core::sphere_mass(200e-6, 2650.0),
                        core::sphere_mass(140e-6, 2650.0));
     integrate::BedParams bed;
     bed.grains = 300;
@@ -53,7 +53,7 @@ const app::BenchSetup& production_setup() {
 
 // With `kernel`, one variant of the pair loop (contact/pair_kernel.hpp) instead of the one
 // accumulate_contact_forces picks.
-void contact_forces(benchmark::State& bm, const app::BenchSetup& setup,
+void contact_forces(benchmark::State& bm, const bench::BenchSetup& setup,
                     std::optional<contact::detail::PairKernel> kernel = std::nullopt) {
   if (kernel && !contact::detail::pair_kernel_supported(*kernel)) {
     bm.SkipWithError("this CPU lacks the instruction set");
@@ -152,7 +152,7 @@ void BM_KickDriftKick(benchmark::State& bm) {
 }
 BENCHMARK(BM_KickDriftKick);
 
-void full_step(benchmark::State& bm, const app::BenchSetup& setup) {
+void full_step(benchmark::State& bm, const bench::BenchSetup& setup) {
   core::ParticleState s = setup.state;
   neighbor::VerletList list(setup.skin);
   const integrate::DemStepInput in{setup.box, setup.law, Eigen::Vector3d(0, 0, -9.81), setup.time_step};

@@ -1,10 +1,13 @@
 #include "integrate/collision_check.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <fmt/core.h>
 
+#include "contact/restitution.hpp"
 #include "integrate/dem_step.hpp"
+#include "integrate/verlet.hpp"
 
 namespace saltation::integrate {
 namespace {
@@ -78,6 +81,53 @@ MeasuredCollision measure_wall_bounce(const contact::ContactLaw& law, double tim
   MeasuredCollision out = run_through_contact(s, box, law, time_step, 0.2 * d,
                                               &contact::ContactStats::wall_contacts);
   out.restitution = s.velocity(2, 0) / speed;
+  return out;
+}
+
+namespace {
+template <class Measure>
+RestitutionSpread over_phases(int phases, Measure measure) {
+  RestitutionSpread s;
+  for (int k = 0; k < phases; ++k) {
+    const MeasuredCollision c = measure((k + 0.5) / phases);
+    s.mean += c.restitution / phases;
+    s.contact_time += c.contact_time / phases;
+    s.min = std::min(s.min, c.restitution);
+    s.max = std::max(s.max, c.restitution);
+    s.max_overlap = std::max(s.max_overlap, c.max_overlap_ratio);
+  }
+  return s;
+}
+}  // namespace
+
+CalibrationCheck check_calibration(const CalibrationCheckInput& o) {
+  CalibrationCheck out;
+  out.mean_grain_mass = core::sphere_mass(o.mean_diameter, o.density);
+  const double m_min = core::sphere_mass(o.min_diameter_ratio * o.mean_diameter, o.density);
+  const double dt = o.time_step > 0.0 ? o.time_step : time_step_for(o.contact, m_min, o.steps_per_collision);
+  out.time_step = dt;
+  const contact::ContactLaw law = contact::make_contact_law(o.contact, dt, out.mean_grain_mass);
+  out.law = law;
+  const double m_pair = 0.5 * out.mean_grain_mass;
+  out.collision_time_pair = contact::collision_time_reduced_mass(o.contact.stiffness, m_pair, law.mean_pair_damping);
+  out.collision_time_wall =
+      contact::collision_time_reduced_mass(o.contact.wall_stiffness, out.mean_grain_mass, law.mean_wall_damping);
+  const double d = o.mean_diameter;
+  out.mean_pair = over_phases(o.phases, [&](double phase) {
+    return measure_binary_collision(law, dt, d, d, o.density, Eigen::Vector3d::UnitZ(), 1.0, phase);
+  });
+  out.wall = over_phases(o.phases, [&](double phase) {
+    return measure_wall_bounce(law, dt, d, o.density, 1.0, phase);
+  });
+  out.small_large = over_phases(o.phases, [&](double phase) {
+    return measure_binary_collision(law, dt, o.min_diameter_ratio * d, (2.0 - o.min_diameter_ratio) * d, o.density,
+                                    Eigen::Vector3d::UnitZ(), 1.0, phase);
+  });
+  out.closed_form_pair_damping =
+      contact::damping_for_restitution_reduced_mass(o.contact.stiffness, m_pair, o.contact.restitution);
+  out.closed_form_wall_damping =
+      contact::damping_for_restitution_reduced_mass(o.contact.wall_stiffness, out.mean_grain_mass,
+                                                    o.contact.wall_restitution);
   return out;
 }
 

@@ -75,7 +75,7 @@ add_test(NAME integration.version_commit
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(integration.version_commit PROPERTIES LABELS integration SKIP_RETURN_CODE 77)
 
-# One test per case of `saltation regression` (apps/regression_cases.cpp): each computes its
+# One test per case of `saltation regression` (lib/regression/cases.cpp): each computes its
 # case and compares it with reference_data/<case>.h5 on the tight and the physics tier. The
 # references are never regenerated here (that is `saltation regression --update`).
 set(SALTATION_REGRESSION_CASES binary_collision wall_bounce periodic_box wind_profile saltation_run

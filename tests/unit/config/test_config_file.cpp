@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "config_file.hpp"
+#include "sim/results_folder.hpp"
 
 using saltation::app::parse_config;
 using saltation::app::to_toml;
@@ -230,4 +231,14 @@ TEST(ConfigFile, EveryKeySetToANonDefaultValueIsReadBack) {
     ASSERT_TRUE(written.count(key)) << key;
     EXPECT_NE(written.at(key), value) << key << " is written at its default value";
   }
+}
+
+// The configuration every output records is read back key by key by the library (the
+// results-folder checks of lib/sim and lib/reproduction).
+TEST(ConfigFile, TomlKeyValuesReadsWhatToTomlWrites) {
+  using namespace saltation;
+  const auto kv = sim::toml_key_values(app::to_toml(sim::SimulationConfig{}, true));
+  EXPECT_EQ(kv.at("wind.shear_velocity"), "1.2");
+  EXPECT_EQ(kv.at("contact.dashpot_direction"), "\"full-velocity\"");
+  EXPECT_EQ(kv.size(), app::config_keys().size());
 }

@@ -1,5 +1,7 @@
 #include "bench_saturated.hpp"
 
+#include <fmt/core.h>
+
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -10,7 +12,7 @@
 #include "sim/recorder.hpp"
 #include "sim/simulation.hpp"
 
-namespace saltation::app {
+namespace saltation::bench {
 namespace {
 
 std::uint64_t steps_in(double interval, double dt) {
@@ -33,6 +35,10 @@ double column_mean(const sim::TimeSeries& s, const std::string& name) {
 }
 
 }  // namespace
+
+std::filesystem::path saturated_state_file(const std::filesystem::path& dir, double shear_velocity, double spin_up) {
+  return dir / fmt::format("saturated_u{:.2f}_spinup{:g}s.h5", shear_velocity, spin_up);
+}
 
 SaturatedState saturated_state(const sim::SimulationConfig& config, const std::filesystem::path& bed,
                                const std::filesystem::path& file, double spin_up,
@@ -93,4 +99,4 @@ SaturatedRun run_saturated_copy(const SaturatedState& s, std::uint64_t steps) {
   return r;
 }
 
-}  // namespace saltation::app
+}  // namespace saltation::bench

@@ -11,7 +11,7 @@
 #include "sim/config.hpp"
 #include "sim/run_files.hpp"
 
-namespace saltation::app {
+namespace saltation::bench {
 
 struct SaturatedState {
   sim::SimulationConfig config;
@@ -19,6 +19,10 @@ struct SaturatedState {
   std::filesystem::path file;
   bool generated = false;  ///< made now (the cache held none for this configuration)
 };
+
+/// Where the cache in `dir` keeps the state at u* [m/s] after `spin_up` [s].
+[[nodiscard]] std::filesystem::path saturated_state_file(const std::filesystem::path& dir, double shear_velocity,
+                                                         double spin_up);
 
 /// The saturated state of `config` stored at `file`, or, if that file is missing or was
 /// made with another configuration, a run of `spin_up` [s] from `bed` (launch as in
@@ -44,4 +48,4 @@ struct SaturatedRun {
 /// and profiles at their intervals, no files) and times the loop.
 [[nodiscard]] SaturatedRun run_saturated_copy(const SaturatedState& s, std::uint64_t steps);
 
-}  // namespace saltation::app
+}  // namespace saltation::bench

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "io/file_diff.hpp"
-#include "regression_cases.hpp"
+#include "regression/cases.hpp"
 
-namespace saltation::app::regression {
+namespace saltation::regression {
 
 /// Tight tier: relative 1e-12 is ~5000 ulps, so it passes only when the numbers are those
 /// of the reference up to the last few digits; atol 0 keeps exact zeros exact.
@@ -39,4 +39,4 @@ struct TierResult {
 [[nodiscard]] TierResult compare_physics(const std::filesystem::path& result, const std::filesystem::path& reference,
                                          const std::vector<ToleranceRule>& rules);
 
-}  // namespace saltation::app::regression
+}  // namespace saltation::regression

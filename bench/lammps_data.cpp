@@ -10,7 +10,7 @@
 
 #include "core/constants.hpp"
 
-namespace saltation::app {
+namespace saltation::bench {
 namespace {
 
 std::string strip_comment(const std::string& line) {
@@ -132,4 +132,4 @@ LammpsData read_lammps_data(const std::string& path) {
   return out;
 }
 
-}  // namespace saltation::app
+}  // namespace saltation::bench

@@ -1,5 +1,5 @@
 #pragma once
-// HDF5 helpers of the regression command: provenance of a result file, copying a file's
+// HDF5 helpers of the regression cases: provenance of a result file, copying a file's
 // tree into another, and listing every dataset and attribute of a file.
 #include <string>
 #include <vector>
@@ -7,7 +7,7 @@
 #include "io/h5_file.hpp"
 #include "sim/run_files.hpp"
 
-namespace saltation::app::regression {
+namespace saltation::regression {
 
 /// Writes /provenance (the configuration as TOML, version, commit, compiler, build type,
 /// flags, command line, start time) in the layout sim's run files use, and marks the file
@@ -21,4 +21,4 @@ void copy_tree(const io::H5File& from, io::H5File& to, const std::string& group)
 /// Every dataset path, and every attribute as "<object>@<name>", of a file, sorted.
 [[nodiscard]] std::vector<std::string> list_entries(const io::H5File& file);
 
-}  // namespace saltation::app::regression
+}  // namespace saltation::regression

@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "analysis/saturation_fit.hpp"
-#include "fit_input.hpp"
+#include "analysis/transport_input.hpp"
 
 using namespace saltation;
 
@@ -26,10 +26,10 @@ std::filesystem::path write_csv(const std::string& name, int zeros) {
 }  // namespace
 
 TEST(FitInput, RowsWithoutMassAreDroppedAndCounted) {
-  std::vector<analysis::TransportSeries> samples{app::read_transport_csv(write_csv("fit_zero_a.csv", 3)),
-                                                 app::read_transport_csv(write_csv("fit_zero_b.csv", 5))};
+  std::vector<analysis::TransportSeries> samples{analysis::read_transport_csv(write_csv("fit_zero_a.csv", 3)),
+                                                 analysis::read_transport_csv(write_csv("fit_zero_b.csv", 5))};
   ASSERT_EQ(samples[0].time.size(), 200u);
-  const auto dropped = app::drop_rows_without_mass(samples);
+  const auto dropped = analysis::drop_rows_without_mass(samples);
   // Row 0 of the series is Q = 0 by construction too: rows 0..4 go from both samples alike.
   EXPECT_EQ(dropped.count, 5u);
   EXPECT_DOUBLE_EQ(dropped.first_time, 0.0);
@@ -45,10 +45,10 @@ TEST(FitInput, RowsWithoutMassAreDroppedAndCounted) {
 }
 
 TEST(FitInput, NothingIsDroppedWhenEveryRowHasMass) {
-  auto s = app::read_transport_csv(write_csv("fit_zero_none.csv", 0));
+  auto s = analysis::read_transport_csv(write_csv("fit_zero_none.csv", 0));
   // Only row 0 (t = 0, Q = 0) has no mass.
   std::vector<analysis::TransportSeries> one{s};
-  EXPECT_EQ(app::drop_rows_without_mass(one).count, 1u);
+  EXPECT_EQ(analysis::drop_rows_without_mass(one).count, 1u);
   std::vector<analysis::TransportSeries> again{one[0]};
-  EXPECT_EQ(app::drop_rows_without_mass(again).count, 0u);
+  EXPECT_EQ(analysis::drop_rows_without_mass(again).count, 0u);
 }

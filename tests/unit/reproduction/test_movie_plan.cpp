@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "ensemble/sweep.hpp"
-#include "movie.hpp"
+#include "reproduction/movie_plan.hpp"
 
 using namespace saltation;
 
@@ -20,7 +20,7 @@ TEST(MoviePlan, OnlySampleZeroAtTheMovieShearVelocityTakesSnapshots) {
   }
   const auto provenance = [](const sim::SimulationConfig&) { return sim::Provenance{}; };
   const auto before = ensemble::sweep_jobs(plan, provenance);
-  app::add_movie_snapshots(plan);
+  reproduction::add_movie_snapshots(plan);
   const auto after = ensemble::sweep_jobs(plan, provenance);
   ASSERT_EQ(after.size(), 9u);
   std::size_t with_snapshots = 0;
@@ -29,9 +29,9 @@ TEST(MoviePlan, OnlySampleZeroAtTheMovieShearVelocityTakesSnapshots) {
     EXPECT_EQ(after[j].config.run.sample, before[j].config.run.sample);
     if (after[j].config.time.snapshot_interval > 0.0) {
       ++with_snapshots;
-      EXPECT_EQ(after[j].config.wind.shear_velocity, app::kMovieShearVelocity);
+      EXPECT_EQ(after[j].config.wind.shear_velocity, reproduction::kMovieShearVelocity);
       EXPECT_EQ(after[j].config.run.sample, 1 * ensemble::kSamplesPerShearVelocityStride + 0);
-      EXPECT_EQ(after[j].config.time.snapshot_interval, app::kMovieFrameInterval);
+      EXPECT_EQ(after[j].config.time.snapshot_interval, reproduction::kMovieFrameInterval);
       EXPECT_EQ(after[j].output.filename(), "sample_00.h5");
     }
   }

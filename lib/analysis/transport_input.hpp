@@ -1,5 +1,5 @@
 #pragma once
-// Input for `saltation fit`: a transport time series from a CSV file or an HDF5 run or
+// A transport time series as `saltation fit` reads it: from a CSV file or an HDF5 run or
 // ensemble file (datasets /timeseries/time, /timeseries/M, /timeseries/Q, /timeseries/V).
 #include <filesystem>
 #include <string>
@@ -7,18 +7,18 @@
 
 #include "analysis/transport_series.hpp"
 
-namespace saltation::app {
+namespace saltation::analysis {
 
 /// CSV: '#' lines are comments; the first other line names the columns (comma separated):
 /// t|time [s], M|mass [kg/m²], Q|flux [kg/(m s)], optional V|velocity [m/s] (checked against
 /// Q/M where M > 0) and P|momentum_flux [kg/s²]. Throws std::runtime_error naming file, line and column.
-[[nodiscard]] analysis::TransportSeries read_transport_csv(const std::filesystem::path& path);
+[[nodiscard]] TransportSeries read_transport_csv(const std::filesystem::path& path);
 
 /// HDF5 through lib/io. Throws std::runtime_error naming the file and the missing dataset.
-[[nodiscard]] analysis::TransportSeries read_transport_hdf5(const std::filesystem::path& path);
+[[nodiscard]] TransportSeries read_transport_hdf5(const std::filesystem::path& path);
 
 /// By extension: .h5/.hdf5 → HDF5, anything else → CSV.
-[[nodiscard]] analysis::TransportSeries read_transport_series(const std::filesystem::path& path);
+[[nodiscard]] TransportSeries read_transport_series(const std::filesystem::path& path);
 
 /// What drop_rows_without_mass() removed.
 struct DroppedRows {
@@ -31,6 +31,6 @@ struct DroppedRows {
 /// rows before any grain is above the bed). The same rows go from every sample, so that
 /// samples on one time grid stay on one grid; samples of different lengths are left alone
 /// (average_samples() reports them).
-DroppedRows drop_rows_without_mass(std::vector<analysis::TransportSeries>& samples);
+DroppedRows drop_rows_without_mass(std::vector<TransportSeries>& samples);
 
-}  // namespace saltation::app
+}  // namespace saltation::analysis

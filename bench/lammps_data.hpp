@@ -7,7 +7,7 @@
 #include "core/particle_state.hpp"
 #include "core/periodic_box.hpp"
 
-namespace saltation::app {
+namespace saltation::bench {
 
 struct LammpsData {
   core::PeriodicBox box;        ///< lengths from the xlo/xhi, ylo/yhi, zlo/zhi lines [m]
@@ -19,4 +19,4 @@ struct LammpsData {
 /// Throws std::runtime_error naming the file, the line and what was expected.
 [[nodiscard]] LammpsData read_lammps_data(const std::string& path);
 
-}  // namespace saltation::app
+}  // namespace saltation::bench

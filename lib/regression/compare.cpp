@@ -1,13 +1,13 @@
-#include "regression_compare.hpp"
+#include "regression/compare.hpp"
 
 #include <algorithm>
 #include <map>
 #include <set>
 
 #include "io/h5_file.hpp"
-#include "regression_h5.hpp"
+#include "regression/h5_tree.hpp"
 
-namespace saltation::app::regression {
+namespace saltation::regression {
 namespace {
 
 // A rule's prefix is a plain string prefix ("/trajectory/position" covers position_0 and
@@ -97,4 +97,4 @@ TierResult compare_physics(const std::filesystem::path& result, const std::files
   return tier;
 }
 
-}  // namespace saltation::app::regression
+}  // namespace saltation::regression

@@ -1,4 +1,4 @@
-#include "reproduce_folder.hpp"
+#include "reproduction/results_folder.hpp"
 
 #include <fmt/core.h>
 
@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-namespace saltation::app {
+namespace saltation::reproduction {
 namespace {
 constexpr std::size_t kFilesListed = 20;  // a full sweep may hold hundreds
 }  // namespace
@@ -27,9 +27,8 @@ std::optional<sim::ResultsIdentity> read_results_identity(const std::filesystem:
   return found;
 }
 
-std::optional<std::filesystem::path> check_results_folder(const std::filesystem::path& folder,
-                                                          const sim::ResultsIdentity& wanted,
-                                                          const std::vector<std::string>& file_conflicts, bool force) {
+std::optional<MovedAside> check_results_folder(const std::filesystem::path& folder, const sim::ResultsIdentity& wanted,
+                                               const std::vector<std::string>& file_conflicts, bool force) {
   std::string found;
   try {
     if (const auto identity = read_results_identity(folder)) found = sim::results_conflict(*identity, wanted);
@@ -51,10 +50,7 @@ std::optional<std::filesystem::path> check_results_folder(const std::filesystem:
                                          "--force to move the whole folder aside to {}.replaced-<UTC time> and "
                                          "start afresh",
                                          message, folder.string()));
-  const auto moved = sim::move_results_aside(folder);
-  fmt::print(stderr, "reproduce: --force: moved {} aside to {} (nothing deleted), since {}\n", folder.string(),
-             moved.string(), message);
-  return moved;
+  return MovedAside{sim::move_results_aside(folder), message};
 }
 
-}  // namespace saltation::app
+}  // namespace saltation::reproduction

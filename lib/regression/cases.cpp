@@ -1,4 +1,4 @@
-#include "regression_cases.hpp"
+#include "regression/cases.hpp"
 
 #include <fmt/core.h>
 
@@ -15,13 +15,13 @@
 #include "ensemble/reduction.hpp"
 #include "integrate/dem_step.hpp"
 #include "io/h5_file.hpp"
-#include "regression_h5.hpp"
+#include "regression/h5_tree.hpp"
 #include "sim/placement.hpp"
 #include "sim/run.hpp"
 #include "sim/simulation.hpp"
 #include "wind/wind_profile.hpp"
 
-namespace saltation::app::regression {
+namespace saltation::regression {
 namespace {
 
 namespace fs = std::filesystem;
@@ -529,4 +529,4 @@ const std::vector<RegressionCase>& all_cases() {
   return cases;
 }
 
-}  // namespace saltation::app::regression
+}  // namespace saltation::regression

@@ -1,6 +1,6 @@
 #pragma once
 // The regression cases of issue 7: short deterministic computations whose results are
-// stored in reference_data/<case>.h5 and compared on two tiers (regression_compare.hpp).
+// stored in reference_data/<case>.h5 and compared on two tiers (regression/compare.hpp).
 // Each case is a configuration (TOML overrides of the defaults, so `--set` reaches every
 // case) plus a function that computes it and writes one HDF5 result file.
 #include <cstdint>
@@ -12,7 +12,7 @@
 #include "sim/config.hpp"
 #include "sim/run_files.hpp"
 
-namespace saltation::app::regression {
+namespace saltation::regression {
 
 /// One physics-tier tolerance: datasets (with their attributes) and group attributes whose
 /// path starts with `prefix` (a plain string prefix) pass when |A - B| <= atol + rtol |B|.
@@ -62,4 +62,4 @@ struct StoredInput {
 
 [[nodiscard]] const std::vector<StoredInput>& stored_inputs();
 
-}  // namespace saltation::app::regression
+}  // namespace saltation::regression

@@ -1,4 +1,4 @@
-#include "regression_h5.hpp"
+#include "regression/h5_tree.hpp"
 
 #include "sim/provenance_file.hpp"
 
@@ -6,7 +6,7 @@
 #include <fmt/core.h>
 #include <stdexcept>
 
-namespace saltation::app::regression {
+namespace saltation::regression {
 namespace {
 
 void copy_attributes(const io::H5File& from, io::H5File& to, const std::string& path) {
@@ -78,4 +78,4 @@ std::vector<std::string> list_entries(const io::H5File& file) {
   return out;
 }
 
-}  // namespace saltation::app::regression
+}  // namespace saltation::regression

@@ -1,4 +1,4 @@
-#include "fit_input.hpp"
+#include "analysis/transport_input.hpp"
 
 #include <fmt/core.h>
 
@@ -12,7 +12,7 @@
 
 #include "io/h5_file.hpp"
 
-namespace saltation::app {
+namespace saltation::analysis {
 namespace {
 
 std::string trim(const std::string& s) {
@@ -34,7 +34,7 @@ std::vector<std::string> split(const std::string& line) {
 
 }  // namespace
 
-analysis::TransportSeries read_transport_csv(const std::filesystem::path& path) {
+TransportSeries read_transport_csv(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(fmt::format("{}: cannot open for reading", path.string()));
   const std::map<std::string, std::string> aliases{
@@ -75,13 +75,13 @@ analysis::TransportSeries read_transport_csv(const std::filesystem::path& path) 
     }
   }
   if (header.empty()) throw std::runtime_error(fmt::format("{}: no header line", path.string()));
-  analysis::TransportSeries s;
+  TransportSeries s;
   s.time = columns["t"];
   s.mass = columns["M"];
   s.flux = columns["Q"];
   if (columns.count("P")) s.momentum_flux = columns["P"];
   if (columns.count("V")) {
-    const auto v = analysis::mean_velocity(s);
+    const auto v = mean_velocity(s);
     for (std::size_t i = 0; i < v.size(); ++i)
       if (s.mass[i] != 0.0 && std::abs(v[i] - columns["V"][i]) > 1e-6 * std::abs(v[i]) + 1e-12)
         throw std::runtime_error(fmt::format(
@@ -91,19 +91,19 @@ analysis::TransportSeries read_transport_csv(const std::filesystem::path& path) 
   return s;
 }
 
-analysis::TransportSeries read_transport_hdf5(const std::filesystem::path& path) {
+TransportSeries read_transport_hdf5(const std::filesystem::path& path) {
   const io::H5File f = io::H5File::open_read(path);
   for (const char* d : {"/timeseries/time", "/timeseries/M", "/timeseries/Q"})
     if (!f.exists(d))
       throw std::runtime_error(fmt::format("{}: no dataset {} (need /timeseries/time, M, Q)", path.string(), d));
-  analysis::TransportSeries s;
+  TransportSeries s;
   s.time = f.read_vector("/timeseries/time");
   s.mass = f.read_vector("/timeseries/M");
   s.flux = f.read_vector("/timeseries/Q");
   return s;
 }
 
-DroppedRows drop_rows_without_mass(std::vector<analysis::TransportSeries>& samples) {
+DroppedRows drop_rows_without_mass(std::vector<TransportSeries>& samples) {
   DroppedRows dropped;
   if (samples.empty()) return dropped;
   const std::size_t n = samples.front().time.size();
@@ -135,10 +135,10 @@ DroppedRows drop_rows_without_mass(std::vector<analysis::TransportSeries>& sampl
   return dropped;
 }
 
-analysis::TransportSeries read_transport_series(const std::filesystem::path& path) {
+TransportSeries read_transport_series(const std::filesystem::path& path) {
   const auto ext = path.extension().string();
   if (ext == ".h5" || ext == ".hdf5") return read_transport_hdf5(path);
   return read_transport_csv(path);
 }
 
-}  // namespace saltation::app
+}  // namespace saltation::analysis

@@ -3,12 +3,13 @@
 // with its contact law, either read from a LAMMPS data file or settled here.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "contact/contact_law.hpp"
 #include "core/particle_state.hpp"
 #include "core/periodic_box.hpp"
 
-namespace saltation::app {
+namespace saltation::bench {
 
 /// Which contact parameters the bench runs.
 enum class BenchParams {
@@ -54,4 +55,28 @@ void set_bench_law(BenchSetup& setup, BenchParams params, double mean_grain_mass
 /// Steps a private copy of setup.state `steps` times and times the loop.
 [[nodiscard]] BenchRun run_bench_copy(const BenchSetup& setup, std::uint64_t steps);
 
-}  // namespace saltation::app
+/// The granular state `saltation bench` times, read from a LAMMPS data file or settled here.
+struct GranularSpec {
+  std::string lammps_data;      ///< LAMMPS data file (lammps_data.hpp); empty: a bed settled here
+  std::string params;           ///< "lammps" | "production"; empty: lammps for a data file, else production
+  std::size_t grains = 1410;    ///< of a bed settled here
+  std::size_t launch = 0;       ///< the highest grains of that bed re-launched
+  double skin_diameters = 0.2;  ///< Verlet skin [d]
+  double settle_time = 1.0;     ///< max settling time of a bed settled here [s]
+  std::uint64_t seed = 1;       ///< of a bed settled here
+};
+
+/// Reads or settles the state of `spec` (mean diameter 200 um, model.md §1) with its law.
+[[nodiscard]] BenchSetup make_granular_setup(const GranularSpec& spec);
+
+/// `run_bench_copy` once alone, then `threads` copies at once (how ensembles use cores).
+struct GranularBench {
+  BenchRun one;                  ///< alone on one thread
+  std::vector<BenchRun> copies;  ///< concurrently, one per thread
+  [[nodiscard]] double slowest_copy_seconds() const;
+  /// Every copy ended at the lone run's position checksum.
+  [[nodiscard]] bool copies_identical() const;
+};
+[[nodiscard]] GranularBench run_granular_bench(const BenchSetup& setup, std::uint64_t steps, unsigned threads);
+
+}  // namespace saltation::bench

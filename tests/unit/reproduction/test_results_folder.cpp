@@ -4,8 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "config_file.hpp"
-#include "reproduce_folder.hpp"
+#include "reproduction/results_folder.hpp"
 
 using namespace saltation;
 
@@ -17,17 +16,17 @@ std::filesystem::path fresh_folder(const std::string& name) {
   return dir;
 }
 
-sim::ResultsIdentity identity_of(const std::string& preset, double end_time, std::size_t samples) {
-  sim::SimulationConfig c;
-  c.time.end_time = end_time;
-  return {preset, sim::toml_key_values(app::to_toml(c, false)), {0.6, 1.2}, samples};
+// A configuration as /provenance/config records it (TOML, `key = value` under its section);
+// only the end time is compared here.
+std::string config_toml(const std::string& end_time) { return "[time]\nend_time = " + end_time + "\n"; }
+
+sim::ResultsIdentity identity_of(const std::string& preset, const std::string& end_time, std::size_t samples) {
+  return {preset, sim::toml_key_values(config_toml(end_time)), {0.6, 1.2}, samples};
 }
 
-void write_fits(const std::filesystem::path& dir, const sim::ResultsIdentity& id, double end_time) {
-  sim::SimulationConfig c;
-  c.time.end_time = end_time;
+void write_fits(const std::filesystem::path& dir, const sim::ResultsIdentity& id, const std::string& end_time) {
   nlohmann::json j{{"run_info", {{"preset", id.preset}}},
-                   {"config", app::to_toml(c, false)},
+                   {"config", config_toml(end_time)},
                    {"samples", id.samples},
                    {"points", nlohmann::json::array()}};
   for (double u : id.shear_velocities) j["points"].push_back({{"shear_velocity", u}});
@@ -35,26 +34,19 @@ void write_fits(const std::filesystem::path& dir, const sim::ResultsIdentity& id
 }
 }  // namespace
 
-TEST(ReproduceFolder, TomlKeyValuesReadsWhatToTomlWrites) {
-  const auto kv = sim::toml_key_values(app::to_toml(sim::SimulationConfig{}, true));
-  EXPECT_EQ(kv.at("wind.shear_velocity"), "1.2");
-  EXPECT_EQ(kv.at("contact.dashpot_direction"), "\"full-velocity\"");
-  EXPECT_EQ(kv.size(), app::config_keys().size());
-}
-
 TEST(ReproduceFolder, AnEmptyOrMatchingFolderIsWritten) {
   const auto dir = fresh_folder("reproduce_folder_same");
-  EXPECT_NO_THROW(app::check_results_folder(dir / "new", identity_of("quick", 0.25, 3), {}, false));
-  EXPECT_NO_THROW(app::check_results_folder(dir, identity_of("quick", 0.25, 3), {}, false));
-  write_fits(dir, identity_of("quick", 0.25, 3), 0.25);
-  EXPECT_NO_THROW(app::check_results_folder(dir, identity_of("quick", 0.25, 3), {}, false));
+  EXPECT_NO_THROW(reproduction::check_results_folder(dir / "new", identity_of("quick", "0.25", 3), {}, false));
+  EXPECT_NO_THROW(reproduction::check_results_folder(dir, identity_of("quick", "0.25", 3), {}, false));
+  write_fits(dir, identity_of("quick", "0.25", 3), "0.25");
+  EXPECT_NO_THROW(reproduction::check_results_folder(dir, identity_of("quick", "0.25", 3), {}, false));
 }
 
 TEST(ReproduceFolder, ResultsOfAnotherPresetAreNotOverwrittenWithoutForce) {
   const auto dir = fresh_folder("reproduce_folder_full");
-  write_fits(dir, identity_of("full", 3.0, 15), 3.0);
+  write_fits(dir, identity_of("full", "3.0", 15), "3.0");
   try {
-    app::check_results_folder(dir, identity_of("quick", 0.25, 3), {}, false);
+    reproduction::check_results_folder(dir, identity_of("quick", "0.25", 3), {}, false);
     FAIL() << "a quick run was allowed to write over full results";
   } catch (const std::runtime_error& e) {
     const std::string m = e.what();
@@ -64,20 +56,21 @@ TEST(ReproduceFolder, ResultsOfAnotherPresetAreNotOverwrittenWithoutForce) {
     EXPECT_NE(m.find("--force"), std::string::npos) << m;
   }
   // --force moves the whole folder aside, and says where.
-  std::optional<std::filesystem::path> moved;
-  EXPECT_NO_THROW(moved = app::check_results_folder(dir, identity_of("quick", 0.25, 3), {}, true));
+  std::optional<reproduction::MovedAside> moved;
+  EXPECT_NO_THROW(moved = reproduction::check_results_folder(dir, identity_of("quick", "0.25", 3), {}, true));
   ASSERT_TRUE(moved.has_value());
   EXPECT_FALSE(std::filesystem::exists(dir));
-  EXPECT_TRUE(std::filesystem::exists(*moved / "fits.json"));
-  std::filesystem::remove_all(*moved);
+  EXPECT_TRUE(std::filesystem::exists(moved->to / "fits.json"));
+  EXPECT_NE(moved->reason.find("preset 'full' (this run: 'quick')"), std::string::npos) << moved->reason;
+  std::filesystem::remove_all(moved->to);
 }
 
 TEST(ReproduceFolder, AFileOfAnotherConfigurationIsRefusedByNameEvenWhenFitsJsonMatches) {
   const auto dir = fresh_folder("reproduce_folder_mixed");
-  write_fits(dir, identity_of("quick", 0.25, 3), 0.25);
+  write_fits(dir, identity_of("quick", "0.25", 3), "0.25");
   const std::vector<std::string> files{"q/runs/ustar_1.20/sample_01.h5: made with contact.restitution = 0.8 (this run: 0.65)"};
   try {
-    (void)app::check_results_folder(dir, identity_of("quick", 0.25, 3), files, false);
+    (void)reproduction::check_results_folder(dir, identity_of("quick", "0.25", 3), files, false);
     FAIL() << "a folder holding a sample of another configuration was accepted";
   } catch (const std::runtime_error& e) {
     const std::string m = e.what();
@@ -85,7 +78,7 @@ TEST(ReproduceFolder, AFileOfAnotherConfigurationIsRefusedByNameEvenWhenFitsJson
     EXPECT_NE(m.find("--force"), std::string::npos) << m;
   }
   EXPECT_TRUE(std::filesystem::exists(dir / "fits.json"));
-  EXPECT_EQ(app::check_results_folder(dir, identity_of("quick", 0.25, 3), {}, true), std::nullopt)
+  EXPECT_EQ(reproduction::check_results_folder(dir, identity_of("quick", "0.25", 3), {}, true), std::nullopt)
       << "--force moved a folder that holds only this run's results";
   EXPECT_TRUE(std::filesystem::exists(dir / "fits.json"));
 }
