@@ -372,9 +372,21 @@ def figure_counting(folder, fits, shear_velocities=(1.2, 1.8)):
     return True
 
 
+# fits.json's format_version (lib/reproduction/analysis_plan.hpp, kFitsFormatVersion). 2 named
+# a relaxation rate's intervals fit_ci_* (the fit's) and bootstrap_* (over samples); 1 (no
+# format_version, e.g. the committed results of before issue 29) differs only there, and no
+# figure reads those, so both are drawn. A newer file is refused by name.
+FITS_FORMAT_VERSIONS = (1, 2)
+
+
 def main():
     folder = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else "results/paper-reproduction")
     fits = json.loads((folder / "fits.json").read_text())
+    version = fits.get("format_version", 1)
+    if version not in FITS_FORMAT_VERSIONS:
+        sys.exit(f"plot_figures.py: {folder / 'fits.json'} has format_version {version}; this script reads "
+                 f"{', '.join(map(str, FITS_FORMAT_VERSIONS))} (update the checkout, or rerun "
+                 f"`saltation reproduce --analysis-only` with this one)")
     written = []
     # Fig. 1 and 2 for the default "above the bed" (fig1, fig2) and for each of
     # figure_selections (fig1_<sel>, fig2_<sel>), model.md §10 and issue 12 §6.

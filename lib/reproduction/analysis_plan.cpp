@@ -202,6 +202,7 @@ nlohmann::json analyse_sweep(const AnalysisInputs& in) {
   Progress progress{in, 0, selections.size() * in.points.size() + in.dt_check.size()};
   for (const auto& name : selections) tables.push_back(analyse_selection(in, name, progress));
   out = tables[0];  // the default meaning of "above the bed" at the top level
+  out["format_version"] = kFitsFormatVersion;
   out["samples"] = out["points"].empty() ? 0 : out["points"][0]["samples"].get<int>();
   out["figure1_shear_velocity"] = 1.2;
   out["tables"] = tables;

@@ -12,6 +12,12 @@
 
 namespace saltation::reproduction {
 
+/// fits.json's "format_version". 2 (issue 29): a relaxation rate's intervals are named by
+/// what they are, "fit_ci_low"/"fit_ci_high" (the fit's own) and "bootstrap_low"/"bootstrap_high"
+/// (the bootstrap over samples, which the verdicts use; relaxation_report.hpp). 1, or no
+/// "format_version": "ci_low"/"ci_high" and "low"/"high".
+inline constexpr int kFitsFormatVersion = 2;
+
 struct AnalysedPoint {
   std::string label;
   double shear_velocity = 0.0;           ///< [m/s]

@@ -17,9 +17,9 @@ json interval_json(const analysis::PercentileInterval& p) {
   json j{{"status", analysis::to_string(p.status)}, {"successful", p.successful}, {"fitted", p.fitted},
          {"replicates", p.replicates}};
   if (p.ok()) {
-    j["low"] = p.lower;
-    j["median"] = p.median;
-    j["high"] = p.upper;
+    j["bootstrap_low"] = p.lower;
+    j["bootstrap_median"] = p.median;
+    j["bootstrap_high"] = p.upper;
   }
   return j;
 }
@@ -30,8 +30,8 @@ json quantity_json(const analysis::QuantityRelaxation& q) {
   entry["value"] = c.entry_time;
   json rate = interval_json(q.rate);
   rate["value"] = c.rate.value;
-  rate["ci_low"] = c.rate.lower;
-  rate["ci_high"] = c.rate.upper;
+  rate["fit_ci_low"] = c.rate.lower;  // the fit's own 95 % t-interval
+  rate["fit_ci_high"] = c.rate.upper;
   json j{{"status", analysis::to_string(c.status)}, {"message", c.message}, {"saturated", c.saturated},
          {"entry_time", entry}, {"rate", rate}, {"window_t_start", c.window_begin_time},
          {"window_points", c.window_points}};
@@ -41,18 +41,18 @@ json quantity_json(const analysis::QuantityRelaxation& q) {
 
 // Which of a, b (named) has its bootstrap interval wholly below the other's.
 std::string wholly_below(const json& a, const json& b, const char* name_a, const char* name_b) {
-  if (!is_value(a.value("high", json())) || !is_value(b.value("high", json()))) return "unresolved";
-  if (a["high"].get<double>() < b["low"].get<double>()) return name_a;
-  if (b["high"].get<double>() < a["low"].get<double>()) return name_b;
+  if (!is_value(a.value("bootstrap_high", json())) || !is_value(b.value("bootstrap_high", json()))) return "unresolved";
+  if (a["bootstrap_high"].get<double>() < b["bootstrap_low"].get<double>()) return name_a;
+  if (b["bootstrap_high"].get<double>() < a["bootstrap_low"].get<double>()) return name_b;
   return "unresolved";
 }
 
 std::string cell(const json& number, double scale, const char* spec) {
   if (!is_value(number.value("value", json()))) return "–";
   std::string s = fmt::format(fmt::runtime(spec), scale * number["value"].get<double>());
-  if (is_value(number.value("low", json())))
-    s += fmt::format(fmt::runtime(std::string(" [") + spec + ", " + spec + "]"), scale * number["low"].get<double>(),
-                     scale * number["high"].get<double>());
+  if (is_value(number.value("bootstrap_low", json())))
+    s += fmt::format(fmt::runtime(std::string(" [") + spec + ", " + spec + "]"),
+                     scale * number["bootstrap_low"].get<double>(), scale * number["bootstrap_high"].get<double>());
   return s;
 }
 

@@ -13,8 +13,11 @@ namespace saltation::reproduction {
 
 /// {"M": {...}, "V": {...}, "Q": {...}, "slower_rate": "M" | "V" | "unresolved",
 ///  "later_within_band": "M" | "V" | "unresolved"}; each quantity has "saturated",
-/// "status", "from" ("below"/"above"), "entry_time" and "rate" (value, the fit's ci_low,
-/// ci_high, the bootstrap's low, high, status). "slower_rate" names the quantity whose
+/// "status", "from" ("below"/"above"), "entry_time" and "rate": each its "value" and the
+/// bootstrap over samples ("status", "successful", "fitted", "replicates", and when "ok"
+/// "bootstrap_low", "bootstrap_median", "bootstrap_high"), the rate also the fit's own 95 %
+/// interval "fit_ci_low", "fit_ci_high" (fits.json format 2; format 1 named them "low",
+/// "median", "high" and "ci_low", "ci_high"). "slower_rate" names the quantity whose
 /// bootstrap interval of λ lies wholly below the other's; "later_within_band" the one whose
 /// entry-time interval lies wholly after the other's.
 [[nodiscard]] nlohmann::json relaxation_json(const analysis::EnsembleRelaxation& relaxation);

@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "reproduction/analysis_plan.hpp"
+
 namespace saltation::reproduction {
 namespace {
 constexpr std::size_t kFilesListed = 20;  // a full sweep may hold hundreds
@@ -19,6 +21,10 @@ std::optional<sim::ResultsIdentity> read_results_identity(const std::filesystem:
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded())
     throw std::runtime_error(fmt::format("{}: not valid JSON; move it away or give --force", fits.string()));
+  // Formats 1 (no format_version) and 2 hold the identity alike; a newer one may not.
+  if (const int version = j.value("format_version", 1); version > kFitsFormatVersion)
+    throw std::runtime_error(fmt::format("{}: format_version {} is newer than this build reads ({}); move it away "
+                                         "or give --force", fits.string(), version, kFitsFormatVersion));
   if (j.contains("run_info") && j["run_info"].contains("preset")) found.preset = j["run_info"]["preset"];
   if (j.contains("config")) found.config = sim::toml_key_values(j["config"].get<std::string>());
   if (j.contains("samples")) found.samples = j["samples"].get<std::size_t>();

@@ -28,6 +28,16 @@ thr = fits["threshold"]
 assert [r["shear_velocity"] for r in thr["descent"]["steps"]][:1] == [0.5], thr["descent"]
 assert all(r["samples"] == 3 for r in thr["from_rest"] + thr["descent"]["steps"])
 assert set(thr["fits"]) == {"flux_quadratic", "mass_friction", "flux_cubic"}
+# fits.json format 2 (issue 29): a relaxation rate's intervals say whose they are.
+assert fits["format_version"] == 2, fits.get("format_version")
+for table in fits["tables"]:
+    for point in table["points"]:
+        for q in ("M", "V", "Q") if "relaxation" in point else ():
+            rate = point["relaxation"][q]["rate"]
+            for old in ("low", "high", "median", "ci_low", "ci_high"):
+                assert old not in rate and old not in point["relaxation"][q]["entry_time"], (q, old, rate)
+            assert "fit_ci_low" in rate and "fit_ci_high" in rate, rate
+            assert (rate["status"] == "ok") == ("bootstrap_low" in rate and "bootstrap_high" in rate), rate
 
 import glob, h5py, os, numpy as np
 import matplotlib.image as mpimg

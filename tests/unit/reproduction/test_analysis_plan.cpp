@@ -99,6 +99,7 @@ void expect_in_interval(const nlohmann::json& e, double truth, const std::string
 
 TEST_F(AnalysisPlanTest, RecoversTheSaturationLengthsAndTheSweepConstants) {
   const auto fits = analyse_sweep(inputs_);
+  EXPECT_EQ(fits["format_version"], reproduction::kFitsFormatVersion);
   ASSERT_EQ(fits["tables"].size(), sim::kSelectionNames.size());
   EXPECT_EQ(fits["selection"], std::string(sim::kSelectionNames[0]));
   for (const auto& p : fits["points"]) {

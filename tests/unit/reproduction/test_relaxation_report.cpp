@@ -47,8 +47,14 @@ TEST(RelaxationReport, NamesTheSlowerQuantityAndTheApproachFromAbove) {
   for (const auto& [q, lambda] : {std::pair{"M", 5.0}, std::pair{"V", 12.0}}) {
     const json& rate = r[q]["rate"];
     EXPECT_EQ(rate["status"], "ok") << q;
-    EXPECT_LT(rate["low"].get<double>(), lambda) << q;
-    EXPECT_GT(rate["high"].get<double>(), lambda) << q;
+    EXPECT_LT(rate["bootstrap_low"].get<double>(), lambda) << q;
+    EXPECT_GT(rate["bootstrap_high"].get<double>(), lambda) << q;
+    // The fit's own interval, named apart from the bootstrap's (fits.json format 2).
+    EXPECT_LE(rate["fit_ci_low"].get<double>(), rate["value"].get<double>()) << q;
+    EXPECT_GE(rate["fit_ci_high"].get<double>(), rate["value"].get<double>()) << q;
+    for (const json& interval : {rate, r[q]["entry_time"]})
+      for (const char* old : {"low", "high", "median", "ci_low", "ci_high"})
+        EXPECT_FALSE(interval.contains(old)) << q << ": format 1 name " << old;
   }
   EXPECT_NEAR(r["M"]["entry_time"]["value"].get<double>(), std::log(10.0) / 5.0, 0.05);
   EXPECT_NEAR(r["V"]["entry_time"]["value"].get<double>(), std::log(5.0) / 12.0, 0.05);

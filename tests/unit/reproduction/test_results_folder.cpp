@@ -4,6 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "reproduction/analysis_plan.hpp"
 #include "reproduction/results_folder.hpp"
 
 using namespace saltation;
@@ -81,4 +82,26 @@ TEST(ReproduceFolder, AFileOfAnotherConfigurationIsRefusedByNameEvenWhenFitsJson
   EXPECT_EQ(reproduction::check_results_folder(dir, identity_of("quick", "0.25", 3), {}, true), std::nullopt)
       << "--force moved a folder that holds only this run's results";
   EXPECT_TRUE(std::filesystem::exists(dir / "fits.json"));
+}
+
+// fits.json of format 1 (no format_version, before issue 29) is read for the folder's
+// identity; a format this build does not know is refused by name (issue 29).
+TEST(ReproduceFolder, AnOlderFitsJsonIsReadANewerOneRefusedByName) {
+  const auto dir = fresh_folder("reproduce_folder_versions");
+  write_fits(dir, identity_of("quick", "0.25", 3), "0.25");
+  const auto old_identity = reproduction::read_results_identity(dir);
+  ASSERT_TRUE(old_identity.has_value());
+  EXPECT_EQ(old_identity->preset, "quick");
+  EXPECT_EQ(old_identity->samples, 3u);
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(dir / "fits.json"));
+  j["format_version"] = reproduction::kFitsFormatVersion + 1;
+  std::ofstream(dir / "fits.json") << j.dump(2);
+  try {
+    (void)reproduction::check_results_folder(dir, identity_of("quick", "0.25", 3), {}, false);
+    FAIL() << "a fits.json of an unknown format was read";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find((dir / "fits.json").string()), std::string::npos) << m;
+    EXPECT_NE(m.find("format_version " + std::to_string(reproduction::kFitsFormatVersion + 1)), std::string::npos) << m;
+  }
 }
