@@ -314,6 +314,8 @@ void compute_saltation_run(const CaseContext& ctx, const fs::path& out) {
 
 // ---- case: three-sample mini-ensemble and the saturation fit ----
 
+constexpr int kEnsembleSamples = 3;
+
 void write_fit(io::H5File& f, const std::string& group, const analysis::SaturationFit& fit) {
   f.create_group(group);
   f.set_attribute(group, "status", std::string(analysis::to_string(fit.status)));
@@ -333,10 +335,9 @@ void write_fit(io::H5File& f, const std::string& group, const analysis::Saturati
 
 void compute_mini_ensemble(const CaseContext& ctx, const fs::path& out) {
   const sim::PreparedBed bed = load_small_bed(ctx);
-  constexpr int kSamples = 3;
   std::vector<ensemble::Job> jobs;
   std::vector<fs::path> files;
-  for (int k = 0; k < kSamples; ++k) {
+  for (int k = 0; k < kEnsembleSamples; ++k) {
     ensemble::Job job{.config = ctx.config, .output = ctx.work_dir / fmt::format("sample_{}.h5", k),
                       .provenance = ctx.provenance, .start_from = {}};
     job.config.run.sample = static_cast<std::uint64_t>(k);
@@ -449,21 +450,56 @@ namespace {
 // The "wind" meaning of "above the bed" (model.md §6) counts whole grains above the height
 // where the profile solved from z = 0 first reaches 0.1 u*. That solve is converged only to
 // wind.tolerance, and the profile is nearly flat inside the bed, so a 4-ulp perturbation of
-// the bed moved that height by up to 1.0e-5 m (0.05 d) and one grain across it (measured:
-// M_wind by 1.1e-2 kg/m^2 in one sample, one grain is 8.7e-3 kg/m^2 over the 8 d x 4 d
-// footprint). Its curves get whole-grain tolerances; the other three meanings carry the
-// tight physics check.
-std::vector<ToleranceRule> run_rules() {
+// the bed moves that height by up to 2.5e-5 m (0.12 d) and one bed grain across it
+// (measured over K = 1..24: in 14 of the 24 streams the same grain, 1.1e-2 kg/m^2, crossed in
+// a sample, never two at once). Its curves therefore get the tolerance of one grain crossing,
+// the heaviest of the small bed, in one sample; the other three meanings carry the tight
+// physics check. For scale, runs with other launches (run.seed = 2..9) differ from the
+// references by up to 1.9e-2 kg/m^2 in M_wind of saltation_run (4.3e-2 in a sample of the
+// ensemble, 1.8e-2 in its mean) and by 0.12 relative in V_wind (0.21, 0.095): one grain is
+// as much as another launch moves a run's V_wind, less than it moves the rest.
+//
+// The heaviest grain of inputs/small_bed.h5 (1.22 d) over its 8 d x 4 d footprint [kg/m^2],
+// and the least mass above the wind-based height in any sample of the references (13 grains).
+constexpr double kHeaviestGrain = 1.6e-2;
+constexpr double kLeastMassAboveWind = 0.107;
+// V_wind of the ensemble's 0.02 s samples stays below this [m/s] (0.94 in the references).
+constexpr double kEnsembleSpeedAboveWind = 1.0;
+
+// `averaged`: how many samples /timeseries/ is the mean of (1 for one run). A grain crossing
+// in one sample moves a sample's curve by one grain, the mean of n by 1/n of it, and the
+// standard deviation over n samples by at most 1/sqrt(n) of it (the centred vector moves by
+// at most sqrt(1 - 1/n) of the change, over sqrt(n - 1)).
+std::vector<ToleranceRule> run_rules(int averaged) {
   const char* grains = "whole grains cross the wind-based bed height under round-off (see above)";
   std::vector<ToleranceRule> r;
   for (const char* group : {"/timeseries/", "/samples/", "/timeseries_std/"}) {
     const std::string g = group;
-    r.push_back({g + "bed_height_wind", 5e-5, 0.0, "0.25 d: 5x the 0.05 d jump measured under jitter"});
-    r.push_back({g + "M_wind", 3e-2, 0.0, "3 grains over the footprint (measured: 1.3 grains)"});
-    r.push_back({g + "Q_wind", 3e-5, 0.0, "3 resting grains (< 1 mm/s) crossing h_wind; measured 1.7e-7"});
-    r.push_back({g + "V_wind", g == "/timeseries_std/" ? 0.3 : 0.0, 0.3, grains});
-    r.push_back({g + "grains_wind", 3.0, 0.0, grains});
-    r.push_back({g + "Mvx2_wind", 1e-12, 1e-8, "resting grains carry no x-momentum; measured 2.6e-11 rel"});
+    const bool std_dev = g == "/timeseries_std/";
+    const double n = g == "/timeseries/" ? static_cast<double>(averaged) : 1.0;
+    const double share = std_dev ? 1.0 / std::sqrt(static_cast<double>(kEnsembleSamples)) : 1.0 / n;  // of one grain
+    const double mass = share * kHeaviestGrain;                       // [kg/m^2]
+    // V = Q/M, and a resting grain leaving M takes no Q with it: V grows by m/(M - m).
+    const double speed = kHeaviestGrain / n / (kLeastMassAboveWind - kHeaviestGrain / n);
+    // Diagnostic, not physics: whether the wind height's root find ended at round-off (0/1 per
+    // sample) flips with the root's path (measured: in 7 of 24 jitter streams, one sample).
+    r.push_back({g + "bed_height_wind_round_off", 1.0, 0.0, "0/1 per sample: whether the root find ended at round-off"});
+    r.push_back({g + "bed_height_wind", 5e-5, 0.0, "0.25 d: 2x the 0.12 d jump measured under jitter (K = 1..24)"});
+    r.push_back({g + "M_wind", mass, 0.0,
+                 std_dev ? "one heaviest grain in one of 3 samples: 1/sqrt(3) of 1.6e-2 kg/m^2; measured 4.6e-3"
+                 : n > 1 ? "one heaviest grain in one of 3 samples: 1.6e-2/3 kg/m^2; measured 3.7e-3"
+                         : "one heaviest grain (1.6e-2 kg/m^2) crossing; measured 1.1e-2 (one grain)"});
+    r.push_back({g + "Q_wind", share * kHeaviestGrain * 1e-3, 0.0,
+                 "that grain resting (< 1 mm/s) as it crosses; measured 1.8e-7 kg/(m s)"});
+    if (std_dev)
+      r.push_back({g + "V_wind", speed * kEnsembleSpeedAboveWind * share, 0.0,
+                   "one sample's V_wind moved by 0.18 of <= 1 m/s, over sqrt(3); measured 6.9e-3 m/s"});
+    else
+      r.push_back({g + "V_wind", 0.0, speed,
+                   n > 1 ? "M of the mean less a third of the heaviest grain: 0.0053/(0.107 - 0.0053); measured 0.030"
+                         : "M_wind >= 0.107 kg/m^2 less the heaviest grain: 0.016/(0.107 - 0.016); measured 0.091"});
+    r.push_back({g + "grains_wind", share + 1e-9, 0.0, grains});
+    r.push_back({g + "Mvx2_wind", 1e-12, 1e-8, "resting grains carry no x-momentum; measured 2.8e-12 + 2.5e-11 rel"});
     // Solver work, not physics: how many sweeps the root find takes to reach wind.tolerance
     // and when the Verlet list is rebuilt depend on the path round-off takes.
     r.push_back({g + "wind_sweeps", 2.0, 0.5, "root-finder sweeps per step: path-dependent work count"});
@@ -513,11 +549,11 @@ const std::vector<RegressionCase>& all_cases() {
                  with(kSmallBedSettings, {"wind.shear_velocity=0.8", "time.end_time=0.05",
                                           "time.sample_interval=0.0025", "time.profile_interval=0.025",
                                           "time.checkpoint_interval=1.0"}),
-                 compute_saltation_run, run_rules()});
+                 compute_saltation_run, run_rules(1)});
     std::vector<ToleranceRule> ensemble_rules{
         {"/fit_synthetic/distance", 0.0, 1e-12, "a cumulative trapezoid sum; jitter 0 (V is not jittered)"},
         {"/fit_synthetic", 1e-15, 1e-8, "the fit converges to its own tolerance; jitter 2.9e-14 rel"}};
-    for (auto& rule : run_rules()) ensemble_rules.push_back(rule);
+    for (auto& rule : run_rules(kEnsembleSamples)) ensemble_rules.push_back(rule);
     c.push_back({"mini_ensemble",
                  "three 0.02 s samples at u* = 0.8 m/s from the small bed, reduced; Eq. (5) fits",
                  with(kSmallBedSettings, {"wind.shear_velocity=0.8", "time.end_time=0.02",
