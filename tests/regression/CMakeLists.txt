@@ -99,7 +99,7 @@ add_test(NAME integration.config_bounds
                  ${CMAKE_BINARY_DIR}/config-bounds)
 set_tests_properties(integration.config_bounds PROPERTIES LABELS integration TIMEOUT 300)
 
-# One test per case of `saltation regression` (apps/regression_cases.cpp): each computes its
+# One test per case of `saltation regression` (lib/regression/cases.cpp): each computes its
 # case and compares it with reference_data/<case>.h5 on the tight and the physics tier. The
 # references are never regenerated here (that is `saltation regression --update`).
 set(SALTATION_REGRESSION_CASES binary_collision wall_bounce periodic_box wind_profile saltation_run

@@ -1,4 +1,4 @@
-#include "reproduce_folder.hpp"
+#include "reproduction/results_folder.hpp"
 
 #include <fmt/core.h>
 
@@ -6,7 +6,9 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-namespace saltation::app {
+#include "reproduction/analysis_plan.hpp"
+
+namespace saltation::reproduction {
 namespace {
 constexpr std::size_t kFilesListed = 20;  // a full sweep may hold hundreds
 }  // namespace
@@ -19,6 +21,10 @@ std::optional<sim::ResultsIdentity> read_results_identity(const std::filesystem:
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded())
     throw std::runtime_error(fmt::format("{}: not valid JSON; move it away or give --force", fits.string()));
+  // Formats 1 (no format_version) and 2 hold the identity alike; a newer one may not.
+  if (const int version = j.value("format_version", 1); version > kFitsFormatVersion)
+    throw std::runtime_error(fmt::format("{}: format_version {} is newer than this build reads ({}); move it away "
+                                         "or give --force", fits.string(), version, kFitsFormatVersion));
   if (j.contains("run_info") && j["run_info"].contains("preset")) found.preset = j["run_info"]["preset"];
   if (j.contains("config")) found.config = sim::toml_key_values(j["config"].get<std::string>());
   if (j.contains("samples")) found.samples = j["samples"].get<std::size_t>();
@@ -27,9 +33,8 @@ std::optional<sim::ResultsIdentity> read_results_identity(const std::filesystem:
   return found;
 }
 
-std::optional<std::filesystem::path> check_results_folder(const std::filesystem::path& folder,
-                                                          const sim::ResultsIdentity& wanted,
-                                                          const std::vector<std::string>& file_conflicts, bool force) {
+std::optional<MovedAside> check_results_folder(const std::filesystem::path& folder, const sim::ResultsIdentity& wanted,
+                                               const std::vector<std::string>& file_conflicts, bool force) {
   std::string found;
   try {
     if (const auto identity = read_results_identity(folder)) found = sim::results_conflict(*identity, wanted);
@@ -51,10 +56,7 @@ std::optional<std::filesystem::path> check_results_folder(const std::filesystem:
                                          "--force to move the whole folder aside to {}.replaced-<UTC time> and "
                                          "start afresh",
                                          message, folder.string()));
-  const auto moved = sim::move_results_aside(folder);
-  fmt::print(stderr, "reproduce: --force: moved {} aside to {} (nothing deleted), since {}\n", folder.string(),
-             moved.string(), message);
-  return moved;
+  return MovedAside{sim::move_results_aside(folder), message};
 }
 
-}  // namespace saltation::app
+}  // namespace saltation::reproduction
