@@ -95,14 +95,17 @@ void claim_folder(const std::filesystem::path& study_folder, const StudySpec& sp
                                            "Choose another folder with --out (or move this one away).",
                                            study_folder.string(), conflict));
   std::filesystem::create_directories(study_folder);
-  const auto file = record_file(study_folder);
+  write_text_atomically(record_file(study_folder), merged_record(found, spec).dump(2) + "\n");
+}
+
+void write_text_atomically(const std::filesystem::path& file, const std::string& text) {
   const auto partial = file.string() + ".partial-write";
   {
     std::ofstream out(partial);
-    out << merged_record(found, spec).dump(2) << "\n";
+    out << text;
     if (!out) throw std::runtime_error(fmt::format("{}: could not write", partial));
   }
-  std::filesystem::rename(partial, file);  // never a half-written record
+  std::filesystem::rename(partial, file);
 }
 
 }  // namespace saltation::study

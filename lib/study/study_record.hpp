@@ -14,6 +14,10 @@ namespace saltation::study {
 
 inline constexpr int kStudyRecordFormat = 1;
 
+/// Writes `text` to `file` through a sibling "<file>.partial-write" renamed onto it, so that
+/// an interruption never leaves a half-written file; throws std::runtime_error naming it.
+void write_text_atomically(const std::filesystem::path& file, const std::string& text);
+
 /// <folder>/study-record.json
 [[nodiscard]] std::filesystem::path record_file(const std::filesystem::path& study_folder);
 

@@ -3,7 +3,6 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <fstream>
 #include <stdexcept>
 
 #include "analysis/transport_sustained.hpp"
@@ -14,19 +13,10 @@
 #include "sim/bed_preparation.hpp"
 #include "sim/run_files.hpp"
 #include "study/study_analysis.hpp"
+#include "study/study_record.hpp"
 
 namespace saltation::study {
 namespace {
-
-void write_atomically(const std::filesystem::path& file, const std::string& text) {
-  const auto partial = file.string() + ".partial-write";
-  {
-    std::ofstream out(partial);
-    out << text;
-    if (!out) throw std::runtime_error(fmt::format("{}: could not write", partial));
-  }
-  std::filesystem::rename(partial, file);
-}
 
 void prepare_bed_once(const Variation& var, const std::filesystem::path& folder, const StudyRunOptions& options) {
   const auto bed_file = folder / "bed.h5";
@@ -63,7 +53,7 @@ void write_sustained(const ensemble::SweepPlan& plan) {
                            {"criterion", {{"floor_grains", sustain.floor_grains}, {"window", sustain.window}}},
                            {"samples", per}};
     const auto ens = plan.folder / "ensemble" / (p.label + ".h5");
-    write_atomically(sustained_file(ens), j.dump(2) + "\n");
+    write_text_atomically(sustained_file(ens), j.dump(2) + "\n");
   }
 }
 
