@@ -4,6 +4,7 @@
 // are lib/reproduction's (reproduce_run.hpp); this file parses the flags, prints the
 // progress, draws the figures and the movie, and sets the exit status.
 #include <fmt/core.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <chrono>
@@ -39,6 +40,10 @@ struct ReproduceArgs {
   double descent_step_time = 0.0;     // [s] instead of the preset's
   int descent_samples = 0;            // instead of the preset's
   bool no_descent = false;
+  std::vector<double> step_targets;  // [m/s] instead of the preset's
+  double step_time = 0.0;            // [s] instead of the preset's
+  int step_samples = 0;              // instead of the preset's
+  bool no_step_response = false;
   bool no_dt_check = false;
   bool no_plots = false;
   bool analysis_only = false;
@@ -79,6 +84,8 @@ void reproduce(const ReproduceArgs& args) {
   request.dt_check = !args.no_dt_check;
   request.descent = !args.no_descent;
   request.descent_overrides = {args.descent_steps, args.descent_step_time, args.descent_samples};
+  request.step_response = !args.no_step_response;
+  request.step_overrides = {args.step_targets, args.step_time, args.step_samples};
   request.threshold_fit_max = args.threshold_fit_max;
   request.analysis_only = args.analysis_only;
   request.force = args.force;
@@ -92,6 +99,7 @@ void reproduce(const ReproduceArgs& args) {
     return comm.size() > 1 ? fmt::format("{} (rank 0 of {})", stage, comm.size()) : std::string(stage);
   };
   app::ProgressPrinter bed_progress("bed"), samples_progress(label("reproduce")), descent_progress(label("descent")),
+      step_progress(label("step response")),
       analysis_progress("analysis");
   const char* interrupted = "interrupted: finished samples are kept; run the same command again to continue";
   reproduction::ReproductionHooks hooks;
@@ -120,6 +128,16 @@ void reproduce(const ReproduceArgs& args) {
     samples_progress.finish(r.interrupted ? std::string(interrupted)
                                           : fmt::format("{} samples run, {} found finished{}", r.completed, r.skipped,
                                                         comm.size() > 1 ? fmt::format(" on {} ranks", comm.size()) : ""));
+  };
+  hooks.step_targets_skipped = [](const std::vector<double>& targets) {
+    fmt::print("step response: skipped u* = {} m/s: not in the sweep, or its lowest u*\n", fmt::join(targets, ", "));
+  };
+  hooks.step_progress = [&](const ensemble::JobsProgress& p) {
+    step_progress.update(p.fraction, fmt::format("{}/{} samples done", p.finished, p.total));
+  };
+  hooks.step_done = [&](const ensemble::JobsResult& r) {
+    step_progress.finish(r.interrupted ? std::string(interrupted)
+                                       : fmt::format("{} samples run, {} found finished", r.completed, r.skipped));
   };
   hooks.descent_progress = [&](const ensemble::JobsProgress& p) {
     descent_progress.update(p.fraction, fmt::format("{}/{} samples of this step done", p.finished, p.total));
@@ -188,6 +206,15 @@ void register_reproduce(CLI::App& parent) {
   cmd->add_option("--descent-step-time", args->descent_step_time, "Simulated time per descent step [s] instead of the preset's");
   cmd->add_option("--descent-samples", args->descent_samples, "Samples that descend instead of the preset's");
   cmd->add_flag("--no-descent", args->no_descent, "Skip the threshold's descent from saturated states");
+  cmd->add_option("--step-targets", args->step_targets,
+                  "u* [m/s] of the sweep whose step response (from the sweep's next lower u*) is run instead of "
+                  "the preset's");
+  cmd->add_option("--step-time", args->step_time, "Simulated time per step response [s] instead of the preset's")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--step-samples", args->step_samples, "Samples per step response instead of the preset's")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--no-step-response", args->no_step_response,
+                "Skip the step response from the sweep's saturated states (issue 27 §3)");
   cmd->add_flag("--no-plots", args->no_plots, "Do not draw the figures");
   auto* analysis_only = cmd->add_flag("--analysis-only", args->analysis_only,
                 "Skip bed, simulation and reduction: refit the folder's existing ensemble files (give the same "

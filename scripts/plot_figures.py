@@ -84,9 +84,42 @@ def figure1(folder, fits, point, name="fig1"):
     plt.close(fig)
 
 
-def figure2(folder, fits, name="fig2"):
+def step_response_points(fits):
+    """The step response's converged L_s (issue 27 §3): u*, L_s, bootstrap low/high, V_s."""
+    rows = []
+    for p in fits.get("step_response", []):
+        f = p["saturation_fit"]
+        if f.get("status") not in ("converged", "converged_from_above"):
+            continue
+        b = f.get("bootstrap", {})
+        ok = b.get("status") == "ok"
+        rows.append((p["shear_velocity"], f["L_s"]["value"], b["low"] if ok else np.nan, b["high"] if ok else np.nan,
+                     p["V_s"]["value"]))
+    return np.array(rows).reshape(-1, 5)
+
+
+def lines_of(sweep, descent_lines=None):
+    """a, b, c, alpha of the u* > 4 u_t lines: the sweep's, or those under the descent's u_t."""
+    if descent_lines is None:
+        return ({k: sweep[k]["value"] for k in ("a", "b", "c", "alpha") if sweep.get(k)})
+    out = {}
+    par = lambda line, k: (descent_lines.get(line, {}).get("parameters") or {}).get(k)
+    for key, line, k in (("a", "affine", "a"), ("b", "affine", "b"), ("c", "proportional", "c"),
+                         ("alpha", "velocity", "alpha")):
+        if par(line, k):
+            out[key] = par(line, k)["value"]
+    return out
+
+
+def figure2(folder, fits, name="fig2", descent_lines=None):
+    """Figure 2. With descent_lines (fits.json's threshold.lines_under_descent_u_t, issue 27 §5),
+    the axis and the u* > 4 u_t lines use the descent's u_t instead of the Q_s law's."""
     sweep = fits["sweep"]
     ut = sweep["u_t"]["value"] if sweep.get("u_t") else float("nan")
+    ut_source = r"from $Q_s = A(u_*^2 - u_t^2)$"
+    if descent_lines is not None:
+        ut, ut_source = descent_lines["u_t"], "half of the descent's samples sustain transport"
+    lines = lines_of(sweep, descent_lines)
     # Without a threshold (too few points near it, e.g. the quick preset) plot against u*.
     scale = ut if np.isfinite(ut) else 1.0
     pts = [p for p in fits["points"] if p["saturation_fit"].get("status") in ("converged", "converged_from_above")]
@@ -129,16 +162,26 @@ def figure2(folder, fits, name="fig2"):
     top = np.nanmax(np.where(bounded, hi, ls))
     if has_boot.any():
         top = max(top, np.nanmax(np.where(has_boot & (bhi < 3 * np.nanmax(ls)), bhi, ls)))
+    # The step response from the next lower u*'s saturated states (issue 27 §3): a second series.
+    steps = step_response_points(fits)
+    if len(steps):
+        su, sl, slo, shi = steps[:, 0], steps[:, 1], steps[:, 2], steps[:, 3]
+        # A percentile interval may leave out its own point estimate: such a bar ends at the point.
+        err = 1e3 * np.maximum(0, np.vstack([sl - np.where(np.isfinite(slo), slo, sl),
+                                             np.where(np.isfinite(shi), shi, sl) - sl]))
+        ax.errorbar(su / scale * 0.99, 1e3 * sl, yerr=err, fmt="s", color="tab:red", mfc="white", capsize=2,
+                    label="step response from the next lower $u_*$, 95 % bootstrap")
+        top = max(top, np.nanmax(np.where(shi < 3 * np.nanmax(ls), shi, sl)))
     ax.set_ylim(0, 1.1e3 * top)
     uu = np.linspace(4 * ut, max(u.max(), 4 * ut) * 1.02, 100) if np.isfinite(ut) else u
-    if sweep.get("a") and sweep.get("b"):
-        a, b = sweep["a"]["value"], sweep["b"]["value"]
+    if "a" in lines and "b" in lines:
+        a, b = lines["a"], lines["b"]
         ax.plot(uu / ut, 1e3 * (a * uu ** 2 / G - b), "k--",
                 label=rf"$L_s = a u_*^2/g - b$, a = {a:.2f}, b = {1e3 * b:.1f} mm")
-    if sweep.get("c"):
-        c = sweep["c"]["value"]
+    if "c" in lines:
+        c = lines["c"]
         ax.plot(uu / ut, 1e3 * c * uu ** 2 / G, "k:", label=rf"$L_s = c u_*^2/g$, c = {c:.2f}")
-    ax.set_xlabel(r"$u_*/u_t$ [-]" + rf"  ($u_t$ = {ut:.3f} m/s, from $Q_s = A(u_*^2 - u_t^2)$)" if np.isfinite(ut)
+    ax.set_xlabel(r"$u_*/u_t$ [-]" + rf"  ($u_t$ = {ut:.3f} m/s, {ut_source})" if np.isfinite(ut)
                   else r"$u_*$ [m/s]  ($u_t$ not determined: the lines need it)")
     ax.set_ylabel(r"saturation length $L_s$ [mm]")
     # Below the axes: inside, the legend hid points whatever corner it took.
@@ -149,8 +192,10 @@ def figure2(folder, fits, name="fig2"):
     for k, fmt in ((bounded & ~above, "ko"), (bounded & above, "k^")):
         if k.any():
             inset.errorbar(vs[k] ** 2 / G * 1e3, 1e3 * ls[k], yerr=yerr[:, k], fmt=fmt, ms=4, capsize=2)
-    if sweep.get("alpha"):
-        al = sweep["alpha"]["value"]
+    if len(steps):
+        inset.plot(steps[:, 4] ** 2 / G * 1e3, 1e3 * steps[:, 1], "s", color="tab:red", mfc="white", ms=4)
+    if "alpha" in lines:
+        al = lines["alpha"]
         xx = np.linspace(0, (vs ** 2 / G).max() * 1.05, 50)
         inset.plot(xx * 1e3, 1e3 * al * xx, "k-", lw=0.8, label=rf"$\alpha$ = {al:.2f} (fit to $u_* > 4 u_t$)")
         inset.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), fontsize=8, frameon=False)
@@ -401,6 +446,11 @@ def main():
         figure1(folder, table, fig1[0], "fig1" + suffix)
         figure2(folder, table, "fig2" + suffix)
         written += [f"fig1{suffix}", f"fig2{suffix}"]
+    # Figure 2 under the descent's u_t (issue 27 §5), beside the Q_s law's.
+    descent_lines = (fits.get("threshold") or {}).get("lines_under_descent_u_t")
+    if descent_lines:
+        figure2(folder, fits, "fig2_descent_u_t", descent_lines)
+        written.append("fig2_descent_u_t")
     if figure_counting(folder, fits):
         written.append("fig_counting")
     if figure_profiles(folder, fits):

@@ -7,7 +7,7 @@ else()
   set(ensemble_mpi "")
 endif()
 saltation_add_component(ensemble
-  SOURCES job_runner.cpp reduction.cpp profile_reduction.cpp sweep.cpp descent.cpp launcher.cpp rank_share.cpp rank_threads.cpp ranked_jobs.cpp ${ensemble_session}
+  SOURCES job_runner.cpp reduction.cpp profile_reduction.cpp sweep.cpp descent.cpp step_response.cpp launcher.cpp rank_share.cpp rank_threads.cpp ranked_jobs.cpp ${ensemble_session}
   PUBLIC_DEPS saltation::sim PRIVATE_DEPS saltation::io fmt::fmt Threads::Threads ${ensemble_mpi})
 if(SALTATION_HAVE_MPI)
   # Open MPI's and MPICH's C++ bindings are not used (the C API is).

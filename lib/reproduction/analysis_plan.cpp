@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "analysis/plateau.hpp"
+#include "analysis/saturation_alternatives.hpp"
 #include "analysis/saturation_fit.hpp"
 #include "analysis/sweep_fits.hpp"
 #include "io/h5_file.hpp"
@@ -90,6 +91,20 @@ json analyse_point(const AnalysisInputs& in, const AnalysedPoint& point, const s
     bj["replicates"] = boot.replicates;
   }
   fj["bootstrap"] = bj;
+  // How L_s is taken from Q(t) (issue 27 §3), beside the default: point estimates on the
+  // ensemble average (saturation_alternatives.hpp).
+  {
+    const double vs = plateau.velocity.value;
+    const auto constant_v = analysis::fit_saturation_at_constant_velocity(averaged, vs, fit_options);
+    const auto balance = analysis::fit_mass_balance(averaged, fit_options.window_half_width);
+    const auto number = [](bool ok, double v) { return ok && std::isfinite(v) ? json(v) : json(nullptr); };
+    fj["alternatives"] = {
+        {"L_s_constant_velocity", number(constant_v.ok(), constant_v.saturation_length.value)},
+        {"constant_velocity_status", analysis::to_string(constant_v.status)},
+        {"L_s_mass_balance", number(balance.ok, balance.length)},
+        {"mass_balance_points", balance.points},
+        {"window_share_V_above_1.1", number(fit.has_estimates(), analysis::window_share_above(fit, analysis::mean_velocity(averaged), vs))}};
+  }
   json out{{"label", point.label},
               {"shear_velocity", point.shear_velocity},
               {"ensemble_file", point.ensemble_file.string()},
@@ -188,6 +203,28 @@ json analyse_selection(const AnalysisInputs& in, const std::string& sel, Progres
   return json{{"selection", sel}, {"points", points}, {"sweep", sweep}};
 }
 
+// The step response under one selection, each target beside the launch from rest at its u*.
+json analyse_step_response(const AnalysisInputs& in, const std::string& sel, const json& from_rest, Progress& progress) {
+  json out = json::array();
+  // Seeds of their own, after the time-step check's (bootstrap_seed + 1000).
+  std::uint64_t seed = in.bootstrap_seed + 2000;
+  for (const auto& p : in.step_response) {
+    json point = analyse_point(in, p, sel, seed++);
+    point["from_shear_velocity"] = p.from_shear_velocity;
+    for (const auto& q : from_rest)
+      if (std::abs(q["shear_velocity"].get<double>() - p.shear_velocity) < 1e-9)
+        point["from_rest"] = {{"L_s", q["saturation_fit"].value("L_s", json())},
+                              {"fit_status", q["saturation_fit"]["status"]},
+                              {"bootstrap", q["saturation_fit"]["bootstrap"]},
+                              {"V_s", q["V_s"]},
+                              {"relaxation_slower_rate", q["relaxation"]["slower_rate"]},
+                              {"relaxation_later_within_band", q["relaxation"]["later_within_band"]}};
+    out.push_back(std::move(point));
+    progress.step(fmt::format("step response under {} at {}", sel, p.label));
+  }
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json analyse_sweep(const AnalysisInputs& in) {
@@ -216,16 +253,28 @@ nlohmann::json analyse_sweep(const AnalysisInputs& in) {
   // is one (docs/transport-base.md), else the first recorded selection (the solid-fraction h).
   const std::string preferred = has_family ? transport_base_selection(0.5) : selections.front();
   std::stable_partition(selections.begin(), selections.end(), [&](const std::string& s) { return s == preferred; });
-  Progress progress{in, 0, selections.size() * in.points.size() + in.dt_check.size()};
-  for (const auto& name : selections) tables.push_back(analyse_selection(in, name, progress));
+  // Figures 1–2 are drawn for these too (scripts/plot_figures.py: fig1_<sel>, fig2_<sel>); the
+  // step response is analysed under them.
+  const json figure_selections = has_family ? json::array({"transport_base", "solid_fraction"}) : json::array();
+  const auto has_step_response = [&](const std::string& sel) {
+    return sel == preferred || std::find(figure_selections.begin(), figure_selections.end(), sel) != figure_selections.end();
+  };
+  const auto step_selections = static_cast<std::size_t>(std::count_if(selections.begin(), selections.end(), has_step_response));
+  Progress progress{in, 0,
+                    selections.size() * in.points.size() + step_selections * in.step_response.size() + in.dt_check.size()};
+  for (const auto& name : selections) {
+    tables.push_back(analyse_selection(in, name, progress));
+    if (!in.step_response.empty() && has_step_response(name))
+      tables.back()["step_response"] = analyse_step_response(in, name, tables.back()["points"], progress);
+  }
   out = tables[0];  // the default meaning of "above the bed" at the top level
   out["format_version"] = kFitsFormatVersion;
   out["samples"] = out["points"].empty() ? 0 : out["points"][0]["samples"].get<int>();
   out["figure1_shear_velocity"] = 1.2;
+  out["gravity"] = in.gravity;  // [m/s²] for the readers' L_s g/V_s²
   out["tables"] = tables;
   out["production_base"] = production_note;
-  // Figures 1–2 are drawn for these too (scripts/plot_figures.py: fig1_<sel>, fig2_<sel>).
-  out["figure_selections"] = has_family ? json::array({"transport_base", "solid_fraction"}) : json::array();
+  out["figure_selections"] = figure_selections;
   if (!in.dt_check.empty()) {
     json checks = json::array();
     for (const auto& p : in.dt_check) {

@@ -22,12 +22,17 @@ struct AnalysedPoint {
   std::string label;
   double shear_velocity = 0.0;           ///< [m/s]
   std::filesystem::path ensemble_file;   ///< relative to the results folder
+  double from_shear_velocity = 0.0;      ///< [m/s] a step response's start u* (0: from rest)
 };
 
 struct AnalysisInputs {
   std::filesystem::path folder;          ///< results folder
   std::vector<AnalysedPoint> points;     ///< the sweep
   std::vector<AnalysedPoint> dt_check;   ///< the same u* at half the time step (may be empty)
+  /// The step response from saturated states at a lower u* (issue 27 §3; may be empty):
+  /// analysed like the sweep's points under each of fits.json's "figure_selections" (the
+  /// default selection alone without a counting family), into that table's "step_response".
+  std::vector<AnalysedPoint> step_response;
   double air_density = 1.174;            ///< rho_f [kg/m^3]
   double gravity = 9.81;                 ///< g [m/s^2]
   std::uint64_t bootstrap_seed = 1;
@@ -44,7 +49,7 @@ struct AnalysisInputs {
   /// branch and would pull the extrapolation. 0: no lower bound.
   double threshold_fit_min_shear_velocity = 0.0;
   /// Called after each analysed point, with the points done and the total (every selection
-  /// x every u*, then the time-step check) and what was just done; may be empty. The
+  /// x every u*, the step response, then the time-step check) and what was just done; may be empty. The
   /// analysis of a full sweep takes minutes: this is what `reproduce` shows meanwhile.
   std::function<void(std::size_t done, std::size_t total, const std::string& what)> progress;
 };

@@ -10,6 +10,7 @@
 #include "analysis/transport_sustained.hpp"
 #include "ensemble/ranked_jobs.hpp"
 #include "ensemble/reduction.hpp"
+#include "ensemble/step_response.hpp"
 #include "reproduction/analysis_plan.hpp"
 #include "reproduction/movie_plan.hpp"
 #include "reproduction/summaries.hpp"
@@ -46,6 +47,9 @@ void check_folder(const ReproductionRequest& request, const ReproductionPlan& pl
       for (auto& c : ensemble::sweep_conflicts(plan.all, hooks.provenance_of)) conflicts.push_back(std::move(c));
       if (plan.descent)
         for (auto& c : ensemble::descent_conflicts(*plan.descent, hooks.provenance_of)) conflicts.push_back(std::move(c));
+      if (plan.step_response)
+        for (auto& c : ensemble::sweep_conflicts(plan.step_response->targets, hooks.provenance_of))
+          conflicts.push_back(std::move(c));
       const auto moved = check_results_folder(
           request.folder, {request.preset_name, sim::toml_key_values(toml), request.shear_velocities, request.samples},
           conflicts, request.force);
@@ -106,17 +110,31 @@ ensemble::JobsResult sweep_stage(const ReproductionRequest& request, const Repro
 // Under analysis_only the ensemble files (of this configuration, checked above) are the
 // analysis' only input.
 void check_analysis_inputs(const ReproductionPlan& plan) {
-  for (const auto& p : plan.all.points) {
-    const auto f = ensemble::ensemble_file(plan.all, p);
-    if (!fs::exists(f))
-      throw std::runtime_error(fmt::format("--analysis-only: {} does not exist (run without --analysis-only, "
-                                           "with the same sweep options, to simulate and reduce it)",
-                                           f.string()));
-    (void)ensemble::open_samples(f);  // names a missing companion before any fit runs
-  }
+  const auto check = [](const ensemble::SweepPlan& sweep, const char* skip) {
+    for (const auto& p : sweep.points) {
+      const auto f = ensemble::ensemble_file(sweep, p);
+      if (!fs::exists(f))
+        throw std::runtime_error(fmt::format("--analysis-only: {} does not exist (run without --analysis-only, "
+                                             "with the same sweep options, to simulate and reduce it{})",
+                                             f.string(), skip));
+      (void)ensemble::open_samples(f);  // names a missing companion before any fit runs
+    }
+  };
+  check(plan.all, "");
+  if (plan.step_response) check(plan.step_response->targets, ", or --no-step-response");
 }
 
-// 3. The descent: every rank runs its share of each step; rank 0 reports.
+// 3. The step response: every rank runs its share of the targets' samples; rank 0 reduces.
+bool step_stage(const ReproductionRequest& request, const ensemble::StepResponsePlan& plan,
+                const ReproductionPlan& reproduction, const ReproductionHooks& hooks, ensemble::Communicator& comm) {
+  const ensemble::JobsOptions options = jobs_options(request, hooks, hooks.step_progress, comm);
+  const auto r = ensemble::run_step_response(plan, sim::load_bed(reproduction.bed_file), options, hooks.provenance_of, comm);
+  if (!r.errors.empty()) throw_failures(r.errors, "step-response sample");
+  if (comm.rank() == 0 && hooks.step_done) hooks.step_done(r);
+  return !r.interrupted;
+}
+
+// 4. The descent: every rank runs its share of each step; rank 0 reports.
 bool descent_stage(const ReproductionRequest& request, const ensemble::DescentPlan& plan,
                    const ReproductionPlan& reproduction, const analysis::SustainOptions& sustain,
                    const ReproductionHooks& hooks, ensemble::Communicator& comm) {
@@ -132,7 +150,7 @@ bool descent_stage(const ReproductionRequest& request, const ensemble::DescentPl
   return !r.interrupted;
 }
 
-// 4. Ensemble averages (above), fits, tables (rank 0).
+// 5. Ensemble averages (above), fits, tables (rank 0).
 nlohmann::json analysis_stage(const ReproductionRequest& request, const ReproductionPlan& plan,
                               const ensemble::JobsResult& ran, const analysis::SustainOptions& sustain,
                               const ReproductionHooks& hooks, ensemble::Communicator& comm, Clock::time_point start) {
@@ -151,6 +169,13 @@ nlohmann::json analysis_stage(const ReproductionRequest& request, const Reproduc
     inputs.points.push_back({p.label, p.config.wind.shear_velocity, fs::relative(ensemble::ensemble_file(plan.all, p), folder)});
   for (const auto& p : plan.dt_points)
     inputs.dt_check.push_back({p.label, p.config.wind.shear_velocity, fs::relative(ensemble::ensemble_file(plan.all, p), folder)});
+  if (plan.step_response)
+    for (std::size_t j = 0; j < plan.step_response->targets.points.size(); ++j) {
+      const auto& p = plan.step_response->targets.points[j];
+      inputs.step_response.push_back({p.label, p.config.wind.shear_velocity,
+                                      fs::relative(ensemble::ensemble_file(plan.step_response->targets, p), folder),
+                                      plan.step_response->from_shear_velocities[j]});
+    }
   if (const double lo = lowest_all_sustained(transport_table(folder, rest_points, sustain)); std::isfinite(lo))
     inputs.threshold_fit_min_shear_velocity = lo;
   std::size_t analysed = 0;
@@ -219,6 +244,9 @@ ReproductionPlan plan_reproduction(const ReproductionRequest& request) {
   // Its own stream block after the sweep's and the time-step check's (labels only: nothing is launched).
   if (request.descent)
     plan.descent = descent_plan(plan.sweep, base, request.preset, request.descent_overrides, shear.size() + 1);
+  if (request.step_response)
+    plan.step_response = step_response_plan(plan.sweep, base, request.preset, request.step_overrides,
+                                            shear.size() + 1 + kMaxDescentSteps, &plan.step_targets_skipped);
   return plan;
 }
 
@@ -232,6 +260,8 @@ ReproductionOutcome run_reproduction(const ReproductionRequest& request, const R
   const ReproductionPlan& plan = out.plan;
   if (request.descent && !plan.descent && comm.rank() == 0 && hooks.descent_skipped)
     hooks.descent_skipped(request.preset.descent_start);
+  if (!plan.step_targets_skipped.empty() && comm.rank() == 0 && hooks.step_targets_skipped)
+    hooks.step_targets_skipped(plan.step_targets_skipped);
 
   check_folder(request, plan, hooks, comm);
   ensemble::JobsResult ran;
@@ -245,6 +275,10 @@ ReproductionOutcome run_reproduction(const ReproductionRequest& request, const R
       out.interrupted = true;
       return out;
     }
+  }
+  if (plan.step_response && !request.analysis_only && !step_stage(request, *plan.step_response, plan, hooks, comm)) {
+    out.interrupted = true;
+    return out;
   }
   const analysis::SustainOptions sustain;  // the documented default criterion
   if (plan.descent && !request.analysis_only && !descent_stage(request, *plan.descent, plan, sustain, hooks, comm)) {

@@ -1,8 +1,8 @@
 #pragma once
 // The stages of `saltation reproduce`, in their order: the folder check (a folder holds one
 // configuration, issue 28), the bed, the u* sweep's samples with the time-step check of
-// model.md §3 (u* = 1.2 m/s at half the step) and their ensemble files, the threshold's
-// descent from saturated states, and the analysis (fits.json, summary.csv/.md,
+// model.md §3 (u* = 1.2 m/s at half the step) and their ensemble files, the step response
+// from the sweep's saturated states (issue 27 §3), the threshold's descent from them, and the analysis (fits.json, summary.csv/.md,
 // threshold.csv). Collective over the ranks of `comm`; the analysis is rank 0's. The
 // program parses its flags into a ReproductionRequest, prints through the hooks, draws the
 // figures and the movie, and sets the exit status.
@@ -36,6 +36,8 @@ struct ReproductionRequest {
   bool dt_check = true;                   ///< the half-time-step rerun at u* = 1.2 m/s
   bool descent = true;                    ///< the threshold's descent (when the sweep has its start)
   DescentOverrides descent_overrides;
+  bool step_response = true;              ///< the step response (when the sweep has its targets)
+  StepResponseOverrides step_overrides;
   double threshold_fit_max = 1.0;         ///< AnalysisInputs::threshold_fit_max_shear_velocity [m/s]
   bool analysis_only = false;             ///< refit the folder's ensemble files; rank 0 alone
   bool force = false;                     ///< move a folder of another configuration aside
@@ -51,6 +53,8 @@ struct ReproductionPlan {
   std::vector<ensemble::SweepPoint> dt_points;   ///< the time-step check (stream block after the sweep's)
   ensemble::SweepPlan all;                       ///< sweep and time-step check, run together
   std::optional<ensemble::DescentPlan> descent;  ///< empty: none asked for, or no u* to start from
+  std::optional<ensemble::StepResponsePlan> step_response;  ///< empty: none asked for, or no target in the sweep
+  std::vector<double> step_targets_skipped;      ///< [m/s] the preset's targets the sweep lacks
 };
 
 /// Throws std::invalid_argument for a u* whose configuration is invalid, or a descent that
@@ -69,6 +73,9 @@ struct ReproductionHooks {
   std::function<void(const sim::PreparedBed&)> bed_done;
   std::function<void(const ensemble::JobsProgress&)> samples_progress;
   std::function<void(const ensemble::JobsResult&)> samples_done;  ///< interrupted too
+  std::function<void(const std::vector<double>& targets)> step_targets_skipped;  ///< the sweep lacks them
+  std::function<void(const ensemble::JobsProgress&)> step_progress;
+  std::function<void(const ensemble::JobsResult&)> step_done;  ///< interrupted too
   std::function<void(const ensemble::JobsProgress&)> descent_progress;
   /// Interrupted too; `lowest` is the last finished step's u* [m/s] (0 if none).
   std::function<void(const ensemble::DescentResult&, double lowest)> descent_done;

@@ -13,11 +13,15 @@ Preset preset_named(const std::string& name) {
   // last 1 s: a few relaxation times L_s/V_s at low wind (0.1-0.3 s) plus the 0.25 s window of
   // the sustains-transport verdict, a third of a run from rest. All 15 samples descend, so a
   // surviving fraction is resolved to 1/15. The descent stops at the first step without transport.
+  // The step response (issue 27 §3) at the u* where Figure 2 bends (1.0-1.4 m/s) and at its
+  // ends, 6 samples each: 1.5 s is 5-10 relaxation times L_s/V_s there (30-100 ms from the
+  // launch) plus the plateau's late third.
   if (name == "full")
     return {{0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8}, 15, 3.0,
-            0.5, {0.45, 0.4, 0.35, 0.3, 0.25, 0.2, 0.15, 0.1}, 1.0, 15};
+            0.5, {0.45, 0.4, 0.35, 0.3, 0.25, 0.2, 0.15, 0.1}, 1.0, 15,
+            {0.8, 1.0, 1.2, 1.4, 1.8}, 1.5, 6};
   // A pipeline check in a few minutes: short runs that show the start of transport only.
-  if (name == "quick") return {{0.6, 1.2}, 3, 0.25, 0.6, {0.5, 0.4}, 0.1, 3};
+  if (name == "quick") return {{0.6, 1.2}, 3, 0.25, 0.6, {0.5, 0.4}, 0.1, 3, {1.2}, 0.1, 2};
   throw std::invalid_argument(fmt::format("--preset = '{}': choose 'full' or 'quick'", name));
 }
 
@@ -47,7 +51,55 @@ std::optional<ensemble::DescentPlan> descent_plan(const ensemble::SweepPlan& swe
     d.steps.push_back(c);
   }
   if (const auto p = d.validate(); !p.empty()) throw std::invalid_argument("--descent-steps: " + p.front());
+  if (d.steps.size() > kMaxDescentSteps)
+    throw std::invalid_argument(fmt::format("--descent-steps: {} steps, at most {}", d.steps.size(), kMaxDescentSteps));
   return d;
+}
+
+std::optional<ensemble::StepResponsePlan> step_response_plan(const ensemble::SweepPlan& sweep,
+                                                             const sim::SimulationConfig& base, const Preset& preset,
+                                                             const StepResponseOverrides& overrides,
+                                                             std::size_t stream_block, std::vector<double>* skipped) {
+  const bool asked = !overrides.targets.empty();
+  const auto& targets = asked ? overrides.targets : preset.step_targets;
+  ensemble::StepResponsePlan plan;
+  plan.targets.folder = sweep.folder;
+  plan.targets.samples = std::min<std::size_t>(
+      sweep.samples, static_cast<std::size_t>(overrides.samples > 0 ? overrides.samples : preset.step_samples));
+  // The sweep's u* in increasing order: the start of a target is the next lower one.
+  std::vector<const ensemble::SweepPoint*> sorted;
+  for (const auto& p : sweep.points) sorted.push_back(&p);
+  std::stable_sort(sorted.begin(), sorted.end(), [](const auto* a, const auto* b) {
+    return a->config.wind.shear_velocity < b->config.wind.shear_velocity;
+  });
+  for (std::size_t j = 0; j < targets.size(); ++j) {
+    const double u = targets[j];
+    const auto at = std::find_if(sorted.begin(), sorted.end(),
+                                 [&](const auto* p) { return std::abs(p->config.wind.shear_velocity - u) < 1e-9; });
+    if (at == sorted.end() || at == sorted.begin()) {
+      if (asked)
+        throw std::invalid_argument(fmt::format(
+            "--step-targets: u* = {} m/s is {} (a target must be a u* of the sweep above its lowest)", u,
+            at == sorted.end() ? "not in the sweep" : "the sweep's lowest, with nothing below to start from"));
+      if (skipped) skipped->push_back(u);
+      continue;
+    }
+    const ensemble::SweepPoint& from = **(at - 1);
+    sim::SimulationConfig c = base;
+    c.wind.shear_velocity = u;
+    c.time.end_time = overrides.step_time > 0 ? overrides.step_time : preset.step_time;
+    sim::require_valid(c);
+    // The stream block follows the target's place in the list, so a skipped target leaves the
+    // others' run.sample numbers as they are.
+    plan.targets.points.push_back({ensemble::step_label(u), c, stream_block + j, {}});
+    plan.from_shear_velocities.push_back(from.config.wind.shear_velocity);
+    auto files = ensemble::sample_files(sweep, from);
+    files.resize(plan.targets.samples);
+    plan.start_files.push_back(std::move(files));
+  }
+  if (plan.targets.points.empty()) return std::nullopt;
+  if (const auto p = plan.validate(); !p.empty()) throw std::invalid_argument("--step-targets: " + p.front());
+  return plan;
 }
 
 std::vector<ThresholdPoint> threshold_points(const ensemble::SweepPlan& sweep) {

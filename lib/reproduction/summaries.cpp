@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "reproduction/relaxation_report.hpp"
+#include "reproduction/step_response_report.hpp"
 #include "reproduction/transport_base_report.hpp"
 
 namespace saltation::reproduction {
@@ -99,6 +100,8 @@ void write_summaries(const std::filesystem::path& folder, const nlohmann::json& 
     }
   }
   write_relaxation_markdown(md, fits);
+  write_step_response_markdown(md, fits);
+  write_step_response_csv(folder / "step_response.csv", fits);
 }
 
 }  // namespace saltation::reproduction

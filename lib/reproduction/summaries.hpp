@@ -6,7 +6,7 @@
 
 namespace saltation::reproduction {
 
-/// Writes summary.csv and summary.md from analyse_sweep()'s result (plus `run_info`:
+/// Writes summary.csv, summary.md and (with a step response) step_response.csv from analyse_sweep()'s result (plus `run_info`:
 /// command, commit, finished, wall_seconds, threads).
 void write_summaries(const std::filesystem::path& folder, const nlohmann::json& fits,
                      const nlohmann::json& run_info);

@@ -39,6 +39,20 @@ for table in fits["tables"]:
             assert "fit_ci_low" in rate and "fit_ci_high" in rate, rate
             assert (rate["status"] == "ok") == ("bootstrap_low" in rate and "bootstrap_high" in rate), rate
 
+# The step response (issue 27 §3): 1.2 m/s from the saturated states at 0.6 m/s, 2 samples,
+# under both figure selections, each beside the launch from rest; and its table.
+for table in fits["tables"]:
+    if table["selection"] not in fits["figure_selections"]:
+        assert "step_response" not in table, table["selection"]
+        continue
+    [step] = table["step_response"]
+    assert (step["from_shear_velocity"], step["shear_velocity"], step["samples"]) == (0.6, 1.2, 2), step
+    assert step["label"] == "step_ustar_1.20" and "from_rest" in step, step.keys()
+    assert "alternatives" in step["saturation_fit"], step["saturation_fit"].keys()
+import csv as csvmod
+rows = list(csvmod.DictReader(open(sys.argv[1] + "/step_response.csv")))
+assert [r["selection"] for r in rows] == fits["figure_selections"], rows
+
 import glob, h5py, os, numpy as np
 import matplotlib.image as mpimg
 folder = sys.argv[1]
@@ -59,6 +73,15 @@ for point in fits["points"]:
         for name in ("solid_fraction", "wind", "geometric", "fast"):
             for q in ("M", "Q", "V"):
                 assert f"timeseries/{q}_{name}" in f, f"missing /timeseries/{q}_{name}"
+# Each step sample starts from its own sweep sample's final state at 0.6 m/s: the same grains,
+# so the same M at its t = 0 as the sweep sample's last record, bit for bit, then its own run.
+for k in range(2):
+    with h5py.File(f"{folder}/runs/ustar_0.60/sample_{k:02d}.h5", "r") as a, \
+         h5py.File(f"{folder}/runs/step_ustar_1.20/sample_{k:02d}.h5", "r") as b:
+        assert a["final_state/position"].shape == b["final_state/position"].shape
+        assert not np.array_equal(a["final_state/position"][()], b["final_state/position"][()])
+        ma, mb = a["timeseries/M_solid_fraction"][()], b["timeseries/M_solid_fraction"][()]
+        assert mb[0] == ma[-1], (k, ma[-1], mb[0])
 samples = glob.glob(folder + "/runs/*/sample_*.h5")
 assert samples, "no sample files"
 for path in samples:
@@ -97,9 +120,9 @@ echo "quick results protected from another preset"
 # one it stops before fitting and names it.
 # It reproduces the run's summaries byte for byte: the CSVs, and fits.json outside run_info.
 mkdir -p "$out.before-refit"
-cp "$out"/fits.json "$out"/summary.csv "$out"/threshold.csv "$out"/transport_base.csv "$out.before-refit/"
+cp "$out"/fits.json "$out"/summary.csv "$out"/threshold.csv "$out"/transport_base.csv "$out"/step_response.csv "$out.before-refit/"
 "$bin" reproduce --preset quick --out "$out" --analysis-only > "$out.refit.log" 2>&1 || { tail -20 "$out.refit.log"; exit 1; }
-for f in summary.csv threshold.csv transport_base.csv; do
+for f in summary.csv threshold.csv transport_base.csv step_response.csv; do
   cmp -s "$out/$f" "$out.before-refit/$f" || { echo "--analysis-only changed $f"; diff "$out.before-refit/$f" "$out/$f" | head; exit 1; }
 done
 /usr/bin/python3 - "$out/fits.json" "$out.before-refit/fits.json" <<'PY'

@@ -1,5 +1,5 @@
 saltation_add_unit_test(test_ensemble
-  SOURCES test_profile_reduction.cpp test_descent.cpp test_reduction.cpp test_job_threads.cpp
+  SOURCES test_profile_reduction.cpp test_descent.cpp test_step_response.cpp test_reduction.cpp test_job_threads.cpp
           test_launcher.cpp test_rank_share.cpp test_ranked_jobs.cpp test_output_conflicts.cpp
   DEPS saltation::ensemble saltation::analysis saltation::sim saltation::io)
 target_include_directories(test_ensemble PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/io ${PROJECT_SOURCE_DIR}/tests/unit/sim)

@@ -11,36 +11,21 @@
 #include "io/h5_file.hpp"
 #include "sim/bed_preparation.hpp"
 #include "sim/run.hpp"
-#include "../small_box.hpp"
+#include "continuation_box.hpp"
 #include "thread_ranks.hpp"
 
 using namespace saltation;
 
 namespace {
-// The tests' small box (tests/unit/small_box.hpp).
-sim::SimulationConfig small_config() {
-  sim::SimulationConfig c = testing_support::small_box_config();
-  c.time.end_time = 0.01;
-  c.time.snapshot_interval = 0.01;  // the first snapshot shows where a continuation starts
-  return c;
-}
-
-sim::Provenance provenance_of(const sim::SimulationConfig& c) {
-  sim::Provenance p;
-  p.config_toml = "u* = " + std::to_string(c.wind.shear_velocity);
-  return p;
-}
+sim::SimulationConfig small_config() { return testing_support::continuation_config(); }
+sim::Provenance provenance_of(const sim::SimulationConfig& c) { return testing_support::continuation_provenance(c); }
 
 struct Fixture {
   sim::SimulationConfig config = small_config();
   sim::PreparedBed bed = sim::prepare_bed(config);
-  std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                              ("saltation_test_descent_" +
-                               std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  std::filesystem::path dir = testing_support::fresh_test_folder("saltation_test_descent_");
   ensemble::DescentPlan plan;
   Fixture() {
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
     plan.folder = dir;
     for (int k = 0; k < 2; ++k) {  // two "saturated" samples at 0.8 m/s
       auto c = config;

@@ -1,6 +1,6 @@
-// What `saltation reproduce` runs (reproduction_plan): the presets, the descent planned from
-// the sweep's samples with and without the command line's overrides, and which points the
-// threshold report gets.
+// What `saltation reproduce` runs (reproduction_plan): the presets, the descent and the step
+// response planned from the sweep's samples with and without the command line's overrides, and
+// which points the threshold report gets.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -47,7 +47,19 @@ TEST(Preset, FullIsThePapersSweepAndItsDescentStartsInside) {
     EXPECT_LT(p.descent_steps.front(), p.descent_start);
     EXPECT_TRUE(std::is_sorted(p.descent_steps.rbegin(), p.descent_steps.rend()));
     EXPECT_LE(p.descent_samples, p.samples);
+    // Every step target is a u* of the sweep with a lower one to start from.
+    ASSERT_FALSE(p.step_targets.empty());
+    for (const double u : p.step_targets) {
+      EXPECT_NE(std::find(p.shear_velocities.begin(), p.shear_velocities.end(), u), p.shear_velocities.end()) << u;
+      EXPECT_GT(u, p.shear_velocities.front());
+    }
+    EXPECT_GT(p.step_time, 0.0);
+    EXPECT_LE(p.step_samples, p.samples);
   }
+  // Issue 27 §3: 0.8, 1.0, 1.2, 1.4 and 1.8 m/s, 6 samples, 1.5 s.
+  EXPECT_EQ(full.step_targets, (std::vector<double>{0.8, 1.0, 1.2, 1.4, 1.8}));
+  EXPECT_EQ(full.step_samples, 6);
+  EXPECT_EQ(full.step_time, 1.5);
   EXPECT_TRUE(mentions([] { (void)reproduction::preset_named("paper"); }, "choose 'full' or 'quick'"));
 }
 
@@ -101,4 +113,62 @@ TEST(ThresholdPoints, OnlyPointsWithEverySampleOnDiskWithAbsolutePaths) {
   ASSERT_EQ(points[0].sample_files.size(), 4u);
   EXPECT_TRUE(points[0].sample_files[0].is_absolute());
   std::filesystem::remove_all(dir);
+}
+
+TEST(StepResponsePlan, EachTargetStartsFromTheSweepsNextLowerUStar) {
+  const auto preset = reproduction::preset_named("full");
+  // Out of order on purpose: "next lower" is by u*, not by place in the list.
+  const auto sweep = sweep_at({1.2, 0.7, 1.0, 0.8, 1.6, 1.4, 1.8}, "out");
+  sim::SimulationConfig base;
+  std::vector<double> skipped;
+  const auto plan = reproduction::step_response_plan(sweep, base, preset, {}, 200, &skipped);
+  ASSERT_TRUE(plan);
+  EXPECT_TRUE(skipped.empty());
+  ASSERT_EQ(plan->targets.points.size(), 5u);
+  EXPECT_EQ(plan->from_shear_velocities, (std::vector<double>{0.7, 0.8, 1.0, 1.2, 1.6}));
+  EXPECT_EQ(plan->targets.samples, 4u);  // all the sweep has, fewer than the preset's 6
+  for (std::size_t j = 0; j < 5; ++j) {
+    const auto& p = plan->targets.points[j];
+    EXPECT_EQ(p.config.wind.shear_velocity, preset.step_targets[j]);
+    EXPECT_EQ(p.config.time.end_time, 1.5);
+    EXPECT_EQ(p.shear_index, 200 + j);
+    EXPECT_EQ(p.label, ensemble::step_label(preset.step_targets[j]));
+  }
+  // 1.2 m/s (target 2) starts from the samples of 1.0 m/s, the sweep's third point.
+  EXPECT_EQ(plan->start_files[2], ensemble::sample_files(sweep, sweep.points[2]));
+  EXPECT_TRUE(plan->validate().empty());
+}
+
+TEST(StepResponsePlan, ThePresetsMissingTargetsAreSkippedAskedOnesRefusedWithTheReason) {
+  const auto preset = reproduction::preset_named("full");
+  sim::SimulationConfig base;
+  const auto sweep = sweep_at({0.8, 1.2, 1.8}, "out");
+  std::vector<double> skipped;
+  const auto plan = reproduction::step_response_plan(sweep, base, preset, {}, 200, &skipped);
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(skipped, (std::vector<double>{0.8, 1.0, 1.4}));  // the lowest, and two not in the sweep
+  ASSERT_EQ(plan->targets.points.size(), 2u);
+  EXPECT_EQ(plan->from_shear_velocities, (std::vector<double>{0.8, 1.2}));
+  // Stream blocks by place in the preset's list: skipping leaves the others' as they were.
+  EXPECT_EQ(plan->targets.points[0].shear_index, 202u);
+  EXPECT_EQ(plan->targets.points[1].shear_index, 204u);
+  EXPECT_FALSE(reproduction::step_response_plan(sweep_at({0.3, 0.5}, "out"), base, preset, {}, 200));
+
+  const auto asked = reproduction::step_response_plan(sweep, base, preset, {{1.8}, 0.5, 2}, 200);
+  ASSERT_TRUE(asked);
+  ASSERT_EQ(asked->targets.points.size(), 1u);
+  EXPECT_EQ(asked->targets.points[0].config.time.end_time, 0.5);
+  EXPECT_EQ(asked->targets.samples, 2u);
+  EXPECT_TRUE(mentions([&] { (void)reproduction::step_response_plan(sweep, base, preset, {{1.0}, 0, 0}, 200); },
+                       "not in the sweep"));
+  EXPECT_TRUE(mentions([&] { (void)reproduction::step_response_plan(sweep, base, preset, {{0.8}, 0, 0}, 200); },
+                       "the sweep's lowest"));
+}
+
+TEST(DescentPlan, MoreStepsThanTheStreamSchemeLeavesAreRefused) {
+  const auto preset = reproduction::preset_named("full");
+  std::vector<double> steps;
+  for (std::size_t j = 0; j <= reproduction::kMaxDescentSteps; ++j) steps.push_back(0.45 - 0.004 * static_cast<double>(j));
+  EXPECT_TRUE(mentions([&] { (void)reproduction::descent_plan(sweep_at({0.5}, "out"), {}, preset, {steps, 0, 0}, 3); },
+                       "at most"));
 }
