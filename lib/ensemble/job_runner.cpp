@@ -42,8 +42,17 @@ JobsResult run_jobs(const std::vector<Job>& jobs, const sim::PreparedBed& bed, c
   JobsResult result;
   std::vector<std::size_t> todo;
   for (std::size_t k = 0; k < jobs.size(); ++k) {
-    if (std::filesystem::exists(jobs[k].output)) ++result.skipped;
-    else todo.push_back(k);
+    if (!std::filesystem::exists(jobs[k].output)) {
+      todo.push_back(k);
+      continue;
+    }
+    ++result.skipped;
+    // An output is renamed into place whole, and its run removes its checkpoint after: a
+    // checkpoint beside a finished output is what a kill between the two left, never resumed.
+    sim::RunOptions run;
+    run.output = jobs[k].output;
+    std::error_code ignored;  // another rank may remove it first
+    std::filesystem::remove(sim::checkpoint_path(run), ignored);
   }
   std::mutex mutex;  // guards result, the progress state and the callback
   std::vector<double> done_fraction(jobs.size(), 0.0), rate(jobs.size(), 0.0);

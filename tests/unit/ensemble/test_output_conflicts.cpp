@@ -210,3 +210,22 @@ TEST(OutputConflicts, TheDescentRefusesAStepsEnsembleOfAnotherConfigurationBefor
   EXPECT_FALSE(std::filesystem::exists(dir / "runs")) << "a descent step ran although the call was refused";
   std::filesystem::remove_all(dir);
 }
+
+TEST(OutputConflicts, AStaleCheckpointBesideAFinishedSampleIsRemovedAndTheSampleKept) {
+  // A run killed between renaming its output into place and removing its checkpoint.
+  const auto dir = temp_dir();
+  const auto jobs = sweep_jobs(small_plan(dir), provenance_of);
+  const auto bed = sim::prepare_bed(small_config());
+  ASSERT_EQ(run_jobs(jobs, bed, JobsOptions{}).completed, 3u);
+  sim::RunOptions run;
+  run.output = jobs[1].output;
+  const auto checkpoint = sim::checkpoint_path(run);
+  std::filesystem::copy_file(jobs[1].output, checkpoint);  // of the same configuration
+  const auto before = io::H5File::open_read(jobs[1].output).read_matrix("/final_state/position");
+  const auto again = run_jobs(jobs, bed, JobsOptions{});
+  EXPECT_EQ(again.skipped, 3u);
+  EXPECT_EQ(again.completed, 0u);
+  EXPECT_FALSE(std::filesystem::exists(checkpoint));
+  EXPECT_EQ(io::H5File::open_read(jobs[1].output).read_matrix("/final_state/position"), before);
+  std::filesystem::remove_all(dir);
+}
