@@ -66,6 +66,18 @@ void check_end_time(const ReproduceArgs& args, double asked, double preset_end_t
       args.end_time > 0 ? "from --end-time" : fmt::format("the {} preset's", args.preset), asked));
 }
 
+// wind.shear_velocity is each sweep point's own: from --set, or from --config other than the
+// default, it would be silently replaced, so refuse it and name the flag that sets it.
+void check_shear_velocity(const ReproduceArgs& args, double asked) {
+  const bool on_line =
+      std::ranges::any_of(args.overrides, [](const std::string& o) { return o.starts_with("wind.shear_velocity="); });
+  if (!on_line && asked == sim::SimulationConfig{}.wind.shear_velocity) return;
+  throw ensemble::CollectiveError(fmt::format(
+      "wind.shear_velocity = {} m/s from {} is not what reproduce runs: the sweep sets u* per point; give "
+      "--shear-velocities {} instead, and leave wind.shear_velocity out of --config and --set",
+      asked, on_line ? "--set" : "--config " + args.config, asked));
+}
+
 void reproduce(const ReproduceArgs& args) {
   const auto wall_start = std::chrono::steady_clock::now();
   reproduction::ReproductionRequest request;
@@ -73,6 +85,7 @@ void reproduce(const ReproduceArgs& args) {
   request.preset = reproduction::preset_named(args.preset);
   request.base = app::config_from(args.config, args.overrides);
   check_end_time(args, request.base.time.end_time, request.preset.end_time);
+  check_shear_velocity(args, request.base.wind.shear_velocity);
   request.base.time.end_time = args.end_time > 0 ? args.end_time : request.preset.end_time;
   request.samples = static_cast<std::size_t>(args.samples > 0 ? args.samples : request.preset.samples);
   request.shear_velocities = args.shear_velocities.empty() ? request.preset.shear_velocities : args.shear_velocities;

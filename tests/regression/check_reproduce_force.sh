@@ -10,7 +10,8 @@
 # - a folder whose fits.json matches but which holds one sample, checkpoint or companion of
 #   another configuration is refused naming that file, with and without --analysis-only;
 # - time.end_time from --set or --config that reproduce would replace is refused naming
-#   --end-time, and accepted when it is what runs anyway.
+#   --end-time, and accepted when it is what runs anyway; wind.shear_velocity alike, naming
+#   --shear-velocities.
 #   check_reproduce_force.sh <saltation binary> <scratch folder>
 set -euo pipefail
 bin=$1
@@ -76,6 +77,14 @@ expect=("time.end_time = 0.05 s from --config end.toml" "--end-time")
 refused endtime-config.log "${opts[@]}" --config end.toml --out q-end
 [[ ! -e q-end ]] || { echo "a refused end time wrote q-end"; exit 1; }
 echo "time.end_time replaced by reproduce: refused naming --end-time"
+# ... and wind.shear_velocity, which the sweep sets per point: refused naming --shear-velocities.
+expect=("wind.shear_velocity = 0.9 m/s from --set" "--shear-velocities 0.9")
+refused ustar-set.log "${opts[@]}" --set wind.shear_velocity=0.9 --out q-ustar
+printf '[wind]\nshear_velocity = 0.9\n' > ustar.toml
+expect=("wind.shear_velocity = 0.9 m/s from --config ustar.toml" "--shear-velocities 0.9")
+refused ustar-config.log "${opts[@]}" --config ustar.toml --out q-ustar
+[[ ! -e q-ustar ]] || { echo "a refused u* wrote q-ustar"; exit 1; }
+echo "wind.shear_velocity replaced by reproduce: refused naming --shear-velocities"
 
 # 3. --force with another --set (and the end time that runs anyway, accepted): the old folder
 # is moved aside whole, and the new one holds only the new configuration.
