@@ -7,14 +7,13 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cmath>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "command_registry.hpp"
+#include "io/diff_report.hpp"
 #include "io/file_diff.hpp"
 
 namespace {
@@ -35,47 +34,6 @@ struct DiffArgs {
   bool json = false;
 };
 
-std::string number(double x) {
-  if (x == 0.0) return "0";
-  if (std::isinf(x)) return "inf";
-  return fmt::format("{:.3e}", x);
-}
-
-std::string index_text(const std::vector<std::uint64_t>& idx) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < idx.size(); ++i) s += (i ? ", " : "") + std::to_string(idx[i]);
-  return s + "]";
-}
-
-std::string shape_text(const std::vector<std::uint64_t>& shape) {
-  if (shape.empty()) return "scalar";
-  std::string s = "(";
-  for (std::size_t i = 0; i < shape.size(); ++i) s += (i ? ", " : "") + std::to_string(shape[i]);
-  return s + (shape.size() == 1 ? ",)" : ")");
-}
-
-std::string where_text(const io::DatasetDiff& d) {
-  if (d.max_abs_index.empty()) return "-";
-  std::string s = index_text(d.max_abs_index);
-  if (d.time_at_max_abs) s += fmt::format(" t={:.6g} s", *d.time_at_max_abs);
-  return s;
-}
-
-std::string status_text(const io::DatasetDiff& d) {
-  std::string s = io::to_string(d.status);
-  if (d.status == io::DiffStatus::exceeds_tolerance)
-    s = fmt::format("EXCEEDS ({} of {})", d.count_exceeding, d.element_count);
-  if (d.status == io::DiffStatus::shape_mismatch) s += " " + shape_text(d.shape_a) + " vs " + shape_text(d.shape_b);
-  if (d.status != io::DiffStatus::equal && d.is_config) s += " (configuration)";
-  else if (d.status != io::DiffStatus::equal && d.informational) s += " (info)";
-  return s;
-}
-
-bool is_numeric_comparison(const io::DatasetDiff& d) {
-  return !d.is_text && (d.status == io::DiffStatus::equal || d.status == io::DiffStatus::within_tolerance ||
-                        d.status == io::DiffStatus::exceeds_tolerance);
-}
-
 void print_table(const io::DiffReport& r, bool brief) {
   fmt::print("A: {}\nB: {} (reference)\n", r.a.string(), r.b.string());
   fmt::print("pass if |A - B| <= atol + rtol*|B|, with atol = {}, rtol = {}\n", r.options.atol, r.options.rtol);
@@ -91,17 +49,17 @@ void print_table(const io::DiffReport& r, bool brief) {
   std::size_t ww = std::string("where (max abs)").size();
   for (const auto* d : rows) {
     w = std::max(w, d->path.size());
-    ws = std::max(ws, shape_text(d->shape_a).size());
-    ww = std::max(ww, where_text(*d).size());
+    ws = std::max(ws, io::shape_text(d->shape_a).size());
+    ww = std::max(ww, io::where_text(*d).size());
   }
   fmt::print("\n{:<{}}  {:<{}}  {:>10}  {:<{}}  {:>10}  {}\n", "dataset", w, "shape", ws, "max |A-B|",
              "where (max abs)", ww, "max rel", "status");
   fmt::print("{}\n", std::string(w + ws + ww + 50, '-'));
   for (const auto* d : rows) {
-    const bool numeric = is_numeric_comparison(*d);
-    fmt::print("{:<{}}  {:<{}}  {:>10}  {:<{}}  {:>10}  {}\n", d->path, w, shape_text(d->shape_a), ws,
-               numeric ? number(d->max_abs) : "-", numeric ? where_text(*d) : "-", ww,
-               numeric ? number(d->max_rel) : "-", status_text(*d));
+    const bool numeric = io::compares_numbers(*d);
+    fmt::print("{:<{}}  {:<{}}  {:>10}  {:<{}}  {:>10}  {}\n", d->path, w, io::shape_text(d->shape_a), ws,
+               numeric ? io::deviation_text(d->max_abs) : "-", numeric ? io::where_text(*d) : "-", ww,
+               numeric ? io::deviation_text(d->max_rel) : "-", io::status_text(*d, io::MismatchShapes::named));
     if (d->status == io::DiffStatus::text_differs && !d->is_config) {
       const std::size_t shown = std::min(d->differing_lines.size(), kMaxTextLines);
       for (std::size_t i = 0; i < shown; ++i) fmt::print("    {}\n", d->differing_lines[i]);
@@ -115,40 +73,6 @@ void print_table(const io::DiffReport& r, bool brief) {
   fmt::print("\nresult: {} ({} entries compared, {} past tolerance or mismatched{})\n",
              r.passed() ? "WITHIN TOLERANCE" : "PAST TOLERANCE", r.entries.size(), failures,
              r.configurations_differ ? ", configurations differ" : "");
-}
-
-nlohmann::json to_json(const io::DiffReport& r) {
-  nlohmann::json entries = nlohmann::json::array();
-  for (const auto& d : r.entries) {
-    nlohmann::json e{{"path", d.path},
-                     {"status", io::to_string(d.status)},
-                     {"fails", d.fails},
-                     {"informational", d.informational},
-                     {"configuration", d.is_config},
-                     {"shape_a", d.shape_a},
-                     {"shape_b", d.shape_b},
-                     {"element_count", d.element_count},
-                     {"count_exceeding", d.count_exceeding},
-                     {"max_abs", d.max_abs},  // infinite deviations (NaN vs number) become null
-                     {"max_abs_index", d.max_abs_index},
-                     {"a_at_max_abs", d.a_at_max_abs},
-                     {"b_at_max_abs", d.b_at_max_abs},
-                     {"max_rel", d.max_rel},
-                     {"max_rel_index", d.max_rel_index},
-                     {"differing_lines", d.differing_lines}};
-    e["time_at_max_abs"] = d.time_at_max_abs ? nlohmann::json(*d.time_at_max_abs) : nlohmann::json(nullptr);
-    entries.push_back(std::move(e));
-  }
-  return {{"a", r.a.string()},
-          {"b", r.b.string()},
-          {"atol", r.options.atol},
-          {"rtol", r.options.rtol},
-          {"passed", r.passed()},
-          {"failure_count", r.failure_count()},
-          {"configurations_differ", r.configurations_differ},
-          {"config_diff", r.config_diff},
-          {"ignored", r.ignored},
-          {"entries", entries}};
 }
 
 void run_diff(const DiffArgs& args) {
@@ -166,7 +90,7 @@ void run_diff(const DiffArgs& args) {
     throw CLI::RuntimeError(kExitUnreadable);
   }
   if (args.json) {
-    fmt::print("{}\n", to_json(report).dump(2));
+    fmt::print("{}\n", io::to_json(report).dump(2));
   } else {
     print_table(report, args.brief);
   }

@@ -7,20 +7,16 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <array>
-#include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
-#include <nlohmann/json.hpp>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "app_support.hpp"
 #include "command_registry.hpp"
 #include "config_file.hpp"
-#include "io/file_diff.hpp"
+#include "io/diff_report.hpp"
 #include "regression/runner.hpp"
 
 namespace {
@@ -45,29 +41,6 @@ struct RegressionArgs {
   bool json = false;
 };
 
-// `git describe` of the source tree now (the compiled-in commit is the one at configure
-// time, which can be older than the tree the references are made from).
-std::string git_commit_now() {
-  const std::string src = SALTATION_SOURCE_DIR;
-  auto run = [](const std::string& cmd) {
-    std::string out;
-    if (FILE* p = popen(cmd.c_str(), "r")) {
-      std::array<char, 256> buf{};
-      while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-      if (pclose(p) != 0) return std::string();
-    }
-    while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
-    return out;
-  };
-  std::string commit = run("git -C '" + src + "' rev-parse --short=12 HEAD 2>/dev/null");
-  if (commit.empty()) return saltation::app::git_commit();
-  // reference_data/ is excluded: it is what --update writes, not what the references are
-  // made from (otherwise every file after the first would be marked dirty).
-  if (!run("git -C '" + src + "' status --porcelain --untracked-files=no -- . ':!reference_data' 2>/dev/null").empty())
-    commit += "-dirty";
-  return commit;
-}
-
 // The configurations (the TOML face is the program's) and provenance the cases get; under
 // --update the commit is the source tree's now.
 rg::Environment environment_of(bool update) {
@@ -76,40 +49,12 @@ rg::Environment environment_of(bool update) {
           },
           .provenance_of = [update](const saltation::sim::SimulationConfig& config) {
             saltation::sim::Provenance p = saltation::app::make_provenance(config);
-            if (update) p.git_commit = git_commit_now();
+            if (update) {
+              p.git_commit = rg::source_tree_commit(SALTATION_SOURCE_DIR);
+              if (p.git_commit.empty()) p.git_commit = saltation::app::git_commit();
+            }
             return p;
           }};
-}
-
-// ---- output ----
-
-std::string number(double x) {
-  if (x == 0.0) return "0";
-  if (std::isinf(x)) return "inf";
-  return fmt::format("{:.3e}", x);
-}
-
-std::string index_text(const io::DatasetDiff& d) {
-  if (d.max_abs_index.empty()) return "-";
-  std::string s = "[";
-  for (std::size_t i = 0; i < d.max_abs_index.size(); ++i) s += (i ? ", " : "") + std::to_string(d.max_abs_index[i]);
-  s += "]";
-  if (d.time_at_max_abs) s += fmt::format(" t={:.6g} s", *d.time_at_max_abs);
-  return s;
-}
-
-bool numeric(const io::DatasetDiff& d) {
-  return !d.is_text && (d.status == io::DiffStatus::equal || d.status == io::DiffStatus::within_tolerance ||
-                        d.status == io::DiffStatus::exceeds_tolerance);
-}
-
-std::string status_text(const io::DatasetDiff& d) {
-  std::string s = io::to_string(d.status);
-  if (d.status == io::DiffStatus::exceeds_tolerance)
-    s = fmt::format("EXCEEDS ({} of {})", d.count_exceeding, d.element_count);
-  if (d.status != io::DiffStatus::equal && d.is_config) s += " (configuration)";
-  else if (d.status != io::DiffStatus::equal && d.informational) s += " (info)";
-  return s;
 }
 
 // The per-curve table of a case: every entry that differs from the reference in any way
@@ -129,8 +74,10 @@ void print_table(const rg::TierResult& tight, const rg::TierResult& physics, boo
   std::vector<std::string> tolerances;
   for (const auto& [t, p] : rows) {
     w = std::max(w, t->diff.path.size());
-    ww = std::max(ww, index_text(t->diff).size());
-    tolerances.push_back(p && numeric(p->diff) ? fmt::format("{} + {}|B|", number(p->atol), number(p->rtol)) : "-");
+    ww = std::max(ww, io::where_text(t->diff).size());
+    tolerances.push_back(p && io::compares_numbers(p->diff)
+                             ? fmt::format("{} + {}|B|", io::deviation_text(p->atol), io::deviation_text(p->rtol))
+                             : "-");
     wt = std::max(wt, tolerances.back().size());
   }
   fmt::print("    {:<{}}  {:>10}  {:<{}}  {:>10}  {:<22}  {:<{}}  {}\n", "dataset", w, "max |A-B|", "where (max abs)",
@@ -138,33 +85,16 @@ void print_table(const rg::TierResult& tight, const rg::TierResult& physics, boo
   fmt::print("    {}\n", std::string(w + ww + wt + 78, '-'));
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& d = rows[i].first->diff;
-    const bool num = numeric(d);
-    fmt::print("    {:<{}}  {:>10}  {:<{}}  {:>10}  {:<22}  {:<{}}  {}\n", d.path, w, num ? number(d.max_abs) : "-",
-               num ? index_text(d) : "-", ww, num ? number(d.max_rel) : "-", status_text(d), tolerances[i], wt,
-               rows[i].second ? status_text(rows[i].second->diff) : "-");
+    const bool num = io::compares_numbers(d);
+    const auto status = [](const io::DatasetDiff& e) { return io::status_text(e, io::MismatchShapes::omitted); };
+    fmt::print("    {:<{}}  {:>10}  {:<{}}  {:>10}  {:<22}  {:<{}}  {}\n", d.path, w,
+               num ? io::deviation_text(d.max_abs) : "-", num ? io::where_text(d) : "-", ww,
+               num ? io::deviation_text(d.max_rel) : "-", status(d), tolerances[i], wt,
+               rows[i].second ? status(rows[i].second->diff) : "-");
     if (d.status == io::DiffStatus::text_differs && !d.is_config)
       for (std::size_t k = 0; k < std::min<std::size_t>(d.differing_lines.size(), 6); ++k)
         fmt::print("        {}\n", d.differing_lines[k]);
   }
-}
-
-nlohmann::json tier_json(const rg::TierResult& t) {
-  nlohmann::json entries = nlohmann::json::array();
-  for (const auto& e : t.entries) {
-    const auto& d = e.diff;
-    nlohmann::json j{{"path", d.path},       {"status", io::to_string(d.status)}, {"fails", d.fails},
-                     {"max_abs", d.max_abs}, {"max_abs_index", d.max_abs_index},  {"max_rel", d.max_rel},
-                     {"count_exceeding", d.count_exceeding}, {"element_count", d.element_count},
-                     {"atol", e.atol},       {"rtol", e.rtol},                     {"rule", e.rule}};
-    j["time_at_max_abs"] = d.time_at_max_abs ? nlohmann::json(*d.time_at_max_abs) : nlohmann::json(nullptr);
-    entries.push_back(std::move(j));
-  }
-  return {{"tier", t.tier},
-          {"passed", t.passed},
-          {"failure_count", t.failure_count()},
-          {"configurations_differ", t.configurations_differ},
-          {"config_diff", t.config_diff},
-          {"entries", entries}};
 }
 
 void run_regression(RegressionArgs args) {
@@ -223,19 +153,7 @@ void run_regression(RegressionArgs args) {
   const bool error = std::any_of(outcomes.begin(), outcomes.end(), [](const auto& o) { return !o.error.empty(); });
   const bool failed = std::any_of(outcomes.begin(), outcomes.end(), [](const auto& o) { return !o.passed(); });
   if (args.json) {
-    nlohmann::json cases = nlohmann::json::array();
-    for (const auto& o : outcomes) {
-      nlohmann::json j{{"case", o.name}, {"seconds", o.seconds}, {"passed", o.passed()}};
-      if (!o.error.empty()) j["error"] = o.error;
-      if (o.error.empty() && !args.update) {
-        j["tight"] = tier_json(o.tight);
-        j["physics"] = tier_json(o.physics);
-      }
-      cases.push_back(std::move(j));
-    }
-    fmt::print("{}\n", nlohmann::json{{"reference_dir", args.reference_dir}, {"update", args.update},
-                                      {"passed", !failed}, {"cases", cases}}
-                           .dump(2));
+    fmt::print("{}\n", rg::to_json(outcomes, options).dump(2));
   } else if (!args.update) {
     const auto n_failed = std::count_if(outcomes.begin(), outcomes.end(), [](const auto& o) { return !o.passed(); });
     fmt::print("result: {} ({} of {} cases failed)\n", failed ? "FAILED" : "PASSED", n_failed, outcomes.size());

@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include "io/diff_report.hpp"
 #include "io/h5_file.hpp"
 #include "regression/h5_tree.hpp"
 
@@ -95,6 +96,23 @@ TierResult compare_physics(const std::filesystem::path& result, const std::files
   std::sort(tier.entries.begin(), tier.entries.end(),
             [](const TierEntry& a, const TierEntry& b) { return a.diff.path < b.diff.path; });
   return tier;
+}
+
+nlohmann::json to_json(const TierResult& t) {
+  nlohmann::json entries = nlohmann::json::array();
+  for (const auto& e : t.entries) {
+    nlohmann::json j = io::summary_json(e.diff);
+    j["atol"] = e.atol;
+    j["rtol"] = e.rtol;
+    j["rule"] = e.rule;
+    entries.push_back(std::move(j));
+  }
+  return {{"tier", t.tier},
+          {"passed", t.passed},
+          {"failure_count", t.failure_count()},
+          {"configurations_differ", t.configurations_differ},
+          {"config_diff", t.config_diff},
+          {"entries", entries}};
 }
 
 }  // namespace saltation::regression

@@ -5,6 +5,7 @@
 //  - physics: per-dataset tolerances (the case's ToleranceRules, first match wins; datasets
 //    no rule names must be bit-identical), which survive intended numerical changes.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -38,5 +39,9 @@ struct TierResult {
 
 [[nodiscard]] TierResult compare_physics(const std::filesystem::path& result, const std::filesystem::path& reference,
                                          const std::vector<ToleranceRule>& rules);
+
+/// A tier as `saltation regression --json` reports it: its verdict, the configuration lines
+/// and every entry's io::summary_json() with the tolerance it was held to and its rule.
+[[nodiscard]] nlohmann::json to_json(const TierResult& t);
 
 }  // namespace saltation::regression

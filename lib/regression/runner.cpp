@@ -2,7 +2,10 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -130,6 +133,41 @@ void write_readme_provenance(const fs::path& reference_dir) {
     if (!out) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
   }
   fs::rename(tmp, readme);
+}
+
+nlohmann::json to_json(const std::vector<CaseOutcome>& outcomes, const RunOptions& options) {
+  nlohmann::json cases = nlohmann::json::array();
+  for (const auto& o : outcomes) {
+    nlohmann::json j{{"case", o.name}, {"seconds", o.seconds}, {"passed", o.passed()}};
+    if (!o.error.empty()) j["error"] = o.error;
+    if (o.error.empty() && !options.update) {
+      j["tight"] = to_json(o.tight);
+      j["physics"] = to_json(o.physics);
+    }
+    cases.push_back(std::move(j));
+  }
+  const bool passed = std::all_of(outcomes.begin(), outcomes.end(), [](const auto& o) { return o.passed(); });
+  return {{"reference_dir", options.reference_dir.string()}, {"update", options.update}, {"passed", passed},
+          {"cases", cases}};
+}
+
+std::string source_tree_commit(const std::filesystem::path& source_dir) {
+  const auto run = [](const std::string& cmd) {
+    std::string out;
+    if (FILE* p = popen(cmd.c_str(), "r")) {
+      std::array<char, 256> buf{};
+      while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+      if (pclose(p) != 0) return std::string();
+    }
+    while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+    return out;
+  };
+  const std::string git = "git -C '" + source_dir.string() + "' ";
+  std::string commit = run(git + "rev-parse --short=12 HEAD 2>/dev/null");
+  if (commit.empty()) return commit;
+  if (!run(git + "status --porcelain --untracked-files=no -- . ':!reference_data' 2>/dev/null").empty())
+    commit += "-dirty";
+  return commit;
 }
 
 }  // namespace saltation::regression

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,19 @@ std::vector<std::filesystem::path> ensure_inputs(const std::filesystem::path& in
 /// that reference with it. Never throws: a failure is the outcome's `error`.
 [[nodiscard]] CaseOutcome run_case(const RegressionCase& c, const RunOptions& options,
                                    const Environment& environment);
+
+/// The outcomes as `saltation regression --json` prints them: per case its name, wall time,
+/// verdict, error if any and (when compared) both tiers' to_json(); and whether all passed
+/// (never under `update`, which compares nothing).
+[[nodiscard]] nlohmann::json to_json(const std::vector<CaseOutcome>& outcomes, const RunOptions& options);
+
+/// The commit of the source tree in `source_dir` now (`git rev-parse --short=12 HEAD`), with
+/// "-dirty" when a tracked file outside reference_data/ differs from it: what --update
+/// stamps on the references, which may be newer than the commit compiled in. reference_data/
+/// is left out because it is what --update writes, not what the references are made from
+/// (else every reference after the first would be marked dirty). "" when `source_dir` is
+/// not a git checkout or git cannot be run.
+[[nodiscard]] std::string source_tree_commit(const std::filesystem::path& source_dir);
 
 /// Rewrites the provenance table between its markers in reference_dir/README.md (appends it
 /// when the markers are missing) from the /provenance of every reference and input file.

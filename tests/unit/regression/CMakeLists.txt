@@ -1,4 +1,5 @@
-# The regression component (lib/regression): the physics tier's rule matching and the
-# cases' rule tables. The cases themselves run as regression.* (tests/regression).
-saltation_add_unit_test(test_regression SOURCES test_regression_compare.cpp
+# The regression component (lib/regression): the physics tier's rule matching, the cases'
+# rule tables, the runner's JSON and the source tree's commit that --update stamps. The
+# cases themselves run as regression.* (tests/regression).
+saltation_add_unit_test(test_regression SOURCES test_regression_compare.cpp test_regression_runner.cpp
                         DEPS saltation::regression saltation::io)
