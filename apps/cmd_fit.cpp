@@ -11,8 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/plateau.hpp"
-#include "analysis/saturation_fit.hpp"
+#include "analysis/point_fit.hpp"
 #include "analysis/transport_input.hpp"
 #include "app_support.hpp"
 #include "command_registry.hpp"
@@ -48,28 +47,21 @@ void run_fit(const FitArgs& a) {
       dropped.count == 0 ? std::string()
                          : fmt::format("dropped {} row(s) with M = 0 (V = Q/M undefined there), t = {:.4g} .. {:.4g} s",
                                        dropped.count, dropped.first_time, dropped.last_time);
-  SaturationFitOptions so;
-  so.window_half_width = a.window;
-  so.initial_tail_fraction = a.tail;
-  if (a.selection == "curve") so.selection = WindowSelection::fitted_curve;
+  PointFitOptions options;
+  options.saturation.window_half_width = a.window;
+  options.saturation.initial_tail_fraction = a.tail;
+  if (a.selection == "curve") options.saturation.selection = WindowSelection::fitted_curve;
   else if (a.selection != "measured")
     throw std::invalid_argument(fmt::format("--selection = '{}' (must be 'measured' or 'curve')", a.selection));
-  const TransportSeries avg = average_samples(samples);
-  const SaturationFit sat = fit_saturation(avg, so);
-  PlateauOptions po;
-  po.tail_fraction = a.tail;
-  const PlateauEstimate plat = estimate_plateau(samples, po);
-  BootstrapInterval boot;
-  boot.status = BootstrapStatus::too_few_samples;
-  boot.lower = boot.upper = boot.median = std::nan("");
-  if (samples.size() >= 2 && a.bootstrap > 0) {
-    BootstrapOptions bo;
-    bo.replicates = a.bootstrap;
-    bo.seed = a.seed;
-    // Each replicate has its own stream (derive_seed(seed, r)): the interval does not depend on it.
-    bo.threads = saltation::app::worker_threads(a.threads);
-    boot = bootstrap_saturation_length(samples, so, bo);
-  }
+  options.plateau.tail_fraction = a.tail;
+  options.bootstrap.replicates = a.bootstrap;
+  options.bootstrap.seed = a.seed;
+  // Each replicate has its own stream (derive_seed(seed, r)): the interval does not depend on it.
+  options.bootstrap.threads = saltation::app::worker_threads(a.threads);
+  const PointFit fit = fit_point(samples, options);
+  const SaturationFit& sat = fit.saturation;
+  const PlateauEstimate& plat = fit.plateau;
+  const BootstrapInterval& boot = fit.bootstrap;
 
   nlohmann::json j;
   j["files"] = a.files;
