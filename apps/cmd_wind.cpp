@@ -4,7 +4,6 @@
 #include <fmt/core.h>
 #include <fmt/os.h>
 
-#include <cmath>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -12,9 +11,11 @@
 #include <vector>
 
 #include "command_registry.hpp"
-#include "wind/wind_profile.hpp"
+#include "wind/profile_table.hpp"
 
 namespace {
+namespace wind = saltation::wind;
+
 struct WindOptions {
   double shear_velocity = 1.2;
   double bed_height = 0.0;
@@ -23,7 +24,7 @@ struct WindOptions {
   std::string prescribed;  // "step:Z0:TAU" or "linear:Z:TAU" (heights above the bed)
   std::string out;
   bool json = false;
-  double grid_spacing = saltation::wind::WindParams{}.grid_spacing;
+  double grid_spacing = wind::WindParams{}.grid_spacing;
   std::string imaginary_root = "negative-root";
 };
 
@@ -39,17 +40,17 @@ std::function<double(double)> parse_stress(const std::string& spec, double h) {
   const double height = std::stod(spec.substr(a + 1, b - a - 1)), tau = std::stod(spec.substr(b + 1));
   if (!(height > 0.0))
     throw std::invalid_argument(fmt::format("--prescribed-stress height = {} m: must be > 0", height));
-  if (kind == "step") return [=](double z) { return z - h < height ? tau : 0.0; };
-  if (kind == "linear") return [=](double z) { return z - h < height ? tau * (1.0 - (z - h) / height) : 0.0; };
+  if (kind == "step") return wind::prescribed_stress(wind::StressShape::step, h, height, tau);
+  if (kind == "linear") return wind::prescribed_stress(wind::StressShape::linear, h, height, tau);
   throw std::invalid_argument(fmt::format("--prescribed-stress kind = '{}': must be step or linear", kind));
 }
 
 void run(const WindOptions& o) {
-  saltation::wind::WindParams p;
+  wind::WindParams p;
   p.shear_velocity = o.shear_velocity;
   p.grid_spacing = o.grid_spacing;
   if (o.imaginary_root == "zero")
-    p.imaginary_root = saltation::wind::ImaginaryRoot::Zero;
+    p.imaginary_root = wind::ImaginaryRoot::Zero;
   else if (o.imaginary_root != "negative-root")
     throw std::invalid_argument(fmt::format("--imaginary-root = '{}': must be negative-root or zero", o.imaginary_root));
   auto problems = p.validate();
@@ -62,37 +63,30 @@ void run(const WindOptions& o) {
     throw std::invalid_argument(all);
   }
   const auto stress = parse_stress(o.prescribed, o.bed_height);
-  const auto profile = saltation::wind::prescribed_stress_profile(p, o.bed_height, stress, o.zmax);
-  // Heights log-spaced from just above h + z_0 to zmax: the log law is a straight line.
-  std::vector<double> z(static_cast<std::size_t>(o.points)), u(z.size());
-  const double lo = std::log(1.01 * p.roughness_length), hi = std::log(o.zmax - o.bed_height);
-  for (std::size_t i = 0; i < z.size(); ++i)
-    z[i] = o.bed_height + std::exp(lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(z.size() - 1));
-  profile.sample(z, u);
-  const double c = p.shear_velocity / p.von_karman;
+  const wind::ProfileTable t =
+      wind::profile_table(p, o.bed_height, stress, o.zmax, static_cast<std::size_t>(o.points));
   if (!o.out.empty()) {
     auto f = fmt::output_file(o.out);
     f.print("# saltation wind: u* = {} m/s, h = {} m, z0 = {} m, grid = {} m, imaginary_root = {}, stress = '{}'\n",
-            p.shear_velocity, o.bed_height, p.roughness_length, p.grid_spacing, saltation::wind::to_string(p.imaginary_root), o.prescribed);
+            p.shear_velocity, o.bed_height, p.roughness_length, p.grid_spacing, wind::to_string(p.imaginary_root), o.prescribed);
     f.print("z_m,u_m_per_s,particle_stress_pa,log_law_m_per_s\n");
-    for (std::size_t i = 0; i < z.size(); ++i)
-      f.print("{:.9g},{:.9g},{:.9g},{:.9g}\n", z[i], u[i], profile.particle_stress(z[i]),
-              c * std::log((z[i] - o.bed_height) / p.roughness_length));
+    for (std::size_t i = 0; i < t.height.size(); ++i)
+      f.print("{:.9g},{:.9g},{:.9g},{:.9g}\n", t.height[i], t.wind_speed[i], t.particle_stress[i], t.log_law[i]);
   }
   if (o.json) {
     nlohmann::json j{{"shear_velocity", p.shear_velocity}, {"bed_height", o.bed_height},
                      {"roughness_length", p.roughness_length}, {"grid_spacing", p.grid_spacing},
-                     {"von_karman", p.von_karman}, {"imaginary_root", saltation::wind::to_string(p.imaginary_root)},
-                     {"prescribed_stress", o.prescribed}, {"imaginary_root_cells", profile.imaginary_root_cells()},
-                     {"z", z}, {"u", u}};
+                     {"von_karman", p.von_karman}, {"imaginary_root", wind::to_string(p.imaginary_root)},
+                     {"prescribed_stress", o.prescribed}, {"imaginary_root_cells", t.imaginary_root_cells},
+                     {"z", t.height}, {"u", t.wind_speed}};
     fmt::print("{}\n", j.dump(2));
   } else if (o.out.empty()) {
     fmt::print("# u* = {} m/s, h = {} m, z0 = {:.4g} m, imaginary-root cells = {}\n", p.shear_velocity,
-               o.bed_height, p.roughness_length, profile.imaginary_root_cells());
+               o.bed_height, p.roughness_length, t.imaginary_root_cells);
     fmt::print("{:>14} {:>12} {:>12} {:>12}\n", "z [m]", "u [m/s]", "tau_p [Pa]", "log law");
-    for (std::size_t i = 0; i < z.size(); ++i)
-      fmt::print("{:14.6e} {:12.6f} {:12.6f} {:12.6f}\n", z[i], u[i], profile.particle_stress(z[i]),
-                 c * std::log((z[i] - o.bed_height) / p.roughness_length));
+    for (std::size_t i = 0; i < t.height.size(); ++i)
+      fmt::print("{:14.6e} {:12.6f} {:12.6f} {:12.6f}\n", t.height[i], t.wind_speed[i], t.particle_stress[i],
+                 t.log_law[i]);
   }
 }
 

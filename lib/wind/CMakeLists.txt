@@ -1,2 +1,2 @@
-saltation_add_component(wind SOURCES drag.cpp wind_params.cpp wind_profile.cpp coupled_wind.cpp bed_height.cpp
+saltation_add_component(wind SOURCES drag.cpp wind_params.cpp wind_profile.cpp profile_table.cpp coupled_wind.cpp bed_height.cpp
                         PUBLIC_DEPS saltation::core PRIVATE_DEPS fmt::fmt)

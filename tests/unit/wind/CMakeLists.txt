@@ -1,4 +1,4 @@
-saltation_add_unit_test(test_wind SOURCES test_drag.cpp test_wind_profile.cpp test_coupled_wind.cpp
+saltation_add_unit_test(test_wind SOURCES test_drag.cpp test_wind_profile.cpp test_profile_table.cpp test_coupled_wind.cpp
                         test_coupling_schemes.cpp test_bed_height.cpp test_fast_cbrt.cpp DEPS saltation::wind)
 saltation_add_unit_test(test_wind_slow SOURCES test_coupling_long.cpp DEPS saltation::wind LABELS slow)
 # Timing of the coupled wind per DEM step; run by hand, not registered with ctest.

@@ -1,0 +1,44 @@
+#include "wind/profile_table.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "wind/wind_profile.hpp"
+
+namespace saltation::wind {
+
+std::function<double(double)> prescribed_stress(StressShape shape, double bed_height, double thickness,
+                                                double stress) {
+  if (!(thickness > 0.0))
+    throw std::invalid_argument(fmt::format("prescribed stress thickness = {} m: must be > 0", thickness));
+  const double h = bed_height;
+  if (shape == StressShape::step) return [=](double z) { return z - h < thickness ? stress : 0.0; };
+  return [=](double z) { return z - h < thickness ? stress * (1.0 - (z - h) / thickness) : 0.0; };
+}
+
+ProfileTable profile_table(const WindParams& params, double bed_height, const std::function<double(double)>& stress,
+                           double top, std::size_t points) {
+  const double h = bed_height, z0 = params.roughness_length;
+  if (points < 2 || !(top > h + z0))
+    throw std::invalid_argument(fmt::format("profile table: {} points up to {} m (need >= 2 points, above "
+                                            "h + z_0 = {} m)", points, top, h + z0));
+  const WindProfile profile = prescribed_stress_profile(params, h, stress, top);
+  ProfileTable t;
+  t.height.resize(points);
+  t.wind_speed.resize(points);
+  const double lo = std::log(1.01 * z0), hi = std::log(top - h);
+  for (std::size_t i = 0; i < points; ++i)
+    t.height[i] = h + std::exp(lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(points - 1));
+  profile.sample(t.height, t.wind_speed);
+  const double c = params.shear_velocity / params.von_karman;
+  for (const double z : t.height) {
+    t.particle_stress.push_back(profile.particle_stress(z));
+    t.log_law.push_back(c * std::log((z - h) / z0));
+  }
+  t.imaginary_root_cells = profile.imaginary_root_cells();
+  return t;
+}
+
+}  // namespace saltation::wind

@@ -1,0 +1,85 @@
+// profile_table and prescribed_stress: Eq. (1) sampled as `saltation wind` shows it, checked
+// against the clear-air log law and what a stress layer must do to it (model.md §5).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "wind/profile_table.hpp"
+
+using namespace saltation;
+using wind::WindParams;
+
+namespace {
+// The profile's closed-form logs against the same logs evaluated here.
+constexpr double kRoundOff = 1e-12;
+constexpr double kBedHeight = 1e-3;  // [m]
+constexpr double kTop = 0.08;        // [m], 400 d
+
+TEST(ProfileTable, ClearAirIsTheLogLawAtLogSpacedHeights) {
+  WindParams p;
+  p.shear_velocity = 0.8;
+  const auto t = wind::profile_table(p, kBedHeight, [](double) { return 0.0; }, kTop, 40);
+  ASSERT_EQ(t.height.size(), 40u);
+  EXPECT_NEAR(t.height.front(), kBedHeight + 1.01 * p.roughness_length, kRoundOff * kTop);
+  EXPECT_NEAR(t.height.back(), kTop, kRoundOff * kTop);
+  const double ratio = (t.height[1] - kBedHeight) / (t.height[0] - kBedHeight);
+  for (std::size_t i = 0; i < t.height.size(); ++i) {
+    const double law = p.shear_velocity / p.von_karman * std::log((t.height[i] - kBedHeight) / p.roughness_length);
+    EXPECT_NEAR(t.log_law[i], law, kRoundOff * std::abs(law));
+    EXPECT_NEAR(t.wind_speed[i], law, kRoundOff * std::abs(law)) << "z = " << t.height[i];
+    EXPECT_EQ(t.particle_stress[i], 0.0);
+    if (i > 0) {
+      EXPECT_NEAR((t.height[i] - kBedHeight) / (t.height[i - 1] - kBedHeight), ratio, kRoundOff);
+    }
+  }
+  EXPECT_EQ(t.imaginary_root_cells, 0u);
+}
+
+// Under a stress layer of thickness Z the wind is slower than the log law; above it the stress
+// is zero, so du/d ln(z - h) = u*/kappa again: the log law less a constant deficit.
+TEST(ProfileTable, AboveAStressLayerTheWindIsTheLogLawLessAConstantDeficit) {
+  WindParams p;
+  p.shear_velocity = 0.5;
+  const double thickness = 2e-3, tau = 0.1;  // [m], [Pa]: a third of rho_f u*^2
+  const auto t = wind::profile_table(p, kBedHeight, wind::prescribed_stress(wind::StressShape::step, kBedHeight,
+                                                                            thickness, tau), kTop, 25);
+  double deficit_above = -1.0;
+  for (std::size_t i = 0; i < t.height.size(); ++i) {
+    const double z = t.height[i] - kBedHeight, deficit = t.log_law[i] - t.wind_speed[i];
+    EXPECT_GT(deficit, 0.0) << "z - h = " << z;
+    if (z < 0.9 * thickness) {
+      EXPECT_EQ(t.particle_stress[i], tau) << "z - h = " << z;
+    }
+    if (z > 1.1 * thickness) {
+      EXPECT_EQ(t.particle_stress[i], 0.0) << "z - h = " << z;
+      if (deficit_above < 0.0) deficit_above = deficit;
+      EXPECT_NEAR(deficit, deficit_above, kRoundOff * t.log_law[i]) << "z - h = " << z;
+    }
+  }
+  EXPECT_GT(deficit_above, 0.0);
+}
+
+TEST(PrescribedStress, StepAndLinearShapes) {
+  const double thickness = 4e-3, tau = 0.4;
+  const auto step = wind::prescribed_stress(wind::StressShape::step, kBedHeight, thickness, tau);
+  const auto linear = wind::prescribed_stress(wind::StressShape::linear, kBedHeight, thickness, tau);
+  EXPECT_EQ(step(kBedHeight), tau);
+  EXPECT_EQ(step(kBedHeight + 0.999 * thickness), tau);
+  EXPECT_EQ(step(kBedHeight + thickness), 0.0);
+  EXPECT_EQ(linear(kBedHeight), tau);
+  EXPECT_NEAR(linear(kBedHeight + 0.5 * thickness), 0.5 * tau, kRoundOff);
+  EXPECT_EQ(linear(kBedHeight + thickness), 0.0);
+  EXPECT_EQ(linear(kBedHeight + 2.0 * thickness), 0.0);
+}
+
+TEST(ProfileTable, RefusesTooFewPointsATopBelowTheRoughnessAndAThinLayer) {
+  WindParams p;
+  const auto none = [](double) { return 0.0; };
+  EXPECT_THROW((void)wind::profile_table(p, kBedHeight, none, kTop, 1), std::invalid_argument);
+  EXPECT_THROW((void)wind::profile_table(p, kBedHeight, none, kBedHeight + 0.5 * p.roughness_length, 10),
+               std::invalid_argument);
+  EXPECT_THROW((void)wind::prescribed_stress(wind::StressShape::step, kBedHeight, 0.0, 1.0), std::invalid_argument);
+}
+
+}  // namespace
