@@ -34,16 +34,10 @@ struct BenchOptions {
 
 void run_bench(const BenchOptions& o) {
   const bench::BenchSetup setup = bench::make_granular_setup(o.granular);
-  const double n = static_cast<double>(setup.state.size());
   const bench::GranularBench ran = bench::run_granular_bench(setup, o.steps, o.threads);
   const bench::BenchRun& one = ran.one;
-  const double slowest = ran.slowest_copy_seconds();
   const bool identical = ran.copies_identical();
-  const double steps = static_cast<double>(o.steps);
-  const double rate_one = n * steps / one.seconds;
-  const double rate_all = static_cast<double>(o.threads) * n * steps / slowest;
-  const double rate_one_cpu = n * steps / one.cpu_seconds;
-  const double contacts_per_step = static_cast<double>(one.stats.contacts) / steps;
+  const double rate_one = ran.one_thread_rate(), rate_all = ran.all_cores_rate();
   const char* note = "all cores = one independent copy of the state per thread, run concurrently "
                      "(how ensembles use cores); rate = threads * grains * steps / slowest thread";
   if (o.json) {
@@ -61,11 +55,11 @@ void run_bench(const BenchOptions& o) {
                      {"particle_steps_per_s_per_core_all_cores", rate_all / o.threads},
                      {"seconds_one_thread", one.seconds},
                      {"cpu_seconds_one_thread", one.cpu_seconds},
-                     {"particle_steps_per_cpu_s_one_thread", rate_one_cpu},
+                     {"particle_steps_per_cpu_s_one_thread", ran.one_thread_cpu_rate()},
                      {"candidate_pairs_per_step", one.mean_pairs},
                      {"neighbor_rebuilds", one.rebuilds},
-                     {"contacts_per_step", contacts_per_step},
-                     {"wall_contacts_per_step", static_cast<double>(one.stats.wall_contacts) / steps},
+                     {"contacts_per_step", ran.contacts_per_step()},
+                     {"wall_contacts_per_step", ran.wall_contacts_per_step()},
                      {"max_overlap_ratio", one.stats.max_overlap_ratio},
                      {"deep_overlaps", one.stats.deep_overlaps},
                      {"final_kinetic_energy_J", one.kinetic_energy},
@@ -79,10 +73,10 @@ void run_bench(const BenchOptions& o) {
              setup.law.stiffness, contact::to_string(setup.law.dashpot_direction),
              contact::to_string(setup.law.damping_scheme), setup.time_step, setup.skin, o.steps);
   fmt::print("one thread:  {:.4g} particle-steps/s ({:.3f} s wall; per CPU-second of the thread "
-             "{:.4g})\n", rate_one, one.seconds, rate_one_cpu);
+             "{:.4g})\n", rate_one, one.seconds, ran.one_thread_cpu_rate());
   fmt::print("work:        {} neighbour rebuilds, {:.1f} candidate pairs and {:.1f} contacts per step, "
              "max overlap {:.3g} d\n",
-             one.rebuilds, one.mean_pairs, contacts_per_step, one.stats.max_overlap_ratio);
+             one.rebuilds, one.mean_pairs, ran.contacts_per_step(), one.stats.max_overlap_ratio);
   fmt::print("end state:   kinetic energy {:.8g} J, {} deep overlaps\n", one.kinetic_energy,
              one.stats.deep_overlaps);
   fmt::print("all cores:   {:.4g} particle-steps/s with {} threads ({:.4g} per core){}\n", rate_all,
@@ -100,7 +94,7 @@ void run_saturated_bench(const BenchOptions& o) {
     const bench::SaturatedState state =
         bench::saturated_state(config, o.bed, file, o.spin_up, app::make_provenance(config));
     const bench::SaturatedRun r = bench::run_saturated_copy(state, o.steps);
-    const double ps = static_cast<double>(r.grains) * static_cast<double>(r.steps);
+    const double rate = r.particle_steps_per_second(), cpu_rate = r.particle_steps_per_cpu_second();
     const nlohmann::json j{{"shear_velocity_m_per_s", u},
                            {"state_file", state.file.string()},
                            {"state_generated_now", state.generated},
@@ -109,8 +103,8 @@ void run_saturated_bench(const BenchOptions& o) {
                            {"steps", r.steps},
                            {"seconds", r.seconds},
                            {"cpu_seconds", r.cpu_seconds},
-                           {"particle_steps_per_s", ps / r.seconds},
-                           {"particle_steps_per_cpu_s", ps / r.cpu_seconds},
+                           {"particle_steps_per_s", rate},
+                           {"particle_steps_per_cpu_s", cpu_rate},
                            {"grains_above_bed_mean", r.mean_grains_aloft},
                            {"wind_sweeps_per_step", r.mean_wind_sweeps},
                            {"neighbor_rebuilds", r.neighbor_rebuilds},
@@ -123,9 +117,9 @@ void run_saturated_bench(const BenchOptions& o) {
                  state.generated ? ", made now" : "", r.grains, r.mean_grains_aloft);
       fmt::print("  production step: {:.4g} particle-steps/s ({:.3f} s wall; per CPU-second {:.4g}); "
                  "{} steps, {:.2f} wind sweeps per step, {:.0f} neighbour rebuilds\n",
-                 ps / r.seconds, r.seconds, ps / r.cpu_seconds, r.steps, r.mean_wind_sweeps,
+                 rate, r.seconds, cpu_rate, r.steps, r.mean_wind_sweeps,
                  r.neighbor_rebuilds);
-      fmt::print("bench_saturated_u{:.2f}_particle_steps_per_cpu_s={:.6g}\n", u, ps / r.cpu_seconds);
+      fmt::print("bench_saturated_u{:.2f}_particle_steps_per_cpu_s={:.6g}\n", u, cpu_rate);
     }
   }
   if (o.json) fmt::print("{}\n", nlohmann::json{{"state", "saturated"}, {"runs", all}}.dump(2));

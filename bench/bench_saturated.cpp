@@ -66,6 +66,14 @@ SaturatedState saturated_state(const sim::SimulationConfig& config, const std::f
   return out;
 }
 
+double SaturatedRun::particle_steps_per_second() const {
+  return static_cast<double>(grains) * static_cast<double>(steps) / seconds;
+}
+
+double SaturatedRun::particle_steps_per_cpu_second() const {
+  return static_cast<double>(grains) * static_cast<double>(steps) / cpu_seconds;
+}
+
 SaturatedRun run_saturated_copy(const SaturatedState& s, std::uint64_t steps) {
   sim::Simulation simulation(s.config, s.checkpoint.state, sim::Forcing::Wind, s.checkpoint.resume);
   sim::Recorder recorder(s.config);

@@ -42,6 +42,9 @@ struct SaturatedRun {
   double neighbor_rebuilds = 0.0;   ///< over the run
   double position_checksum = 0.0;   ///< sum of all coordinates at the end [m]
   double kinetic_energy = 0.0;      ///< at the end [J]
+  /// grains x steps per wall second and per CPU second of the thread [1/s].
+  [[nodiscard]] double particle_steps_per_second() const;
+  [[nodiscard]] double particle_steps_per_cpu_second() const;
 };
 
 /// Continues a copy of `s` for `steps` steps (Simulation::step plus the recorder's samples

@@ -142,6 +142,27 @@ double GranularBench::slowest_copy_seconds() const {
   return slowest;
 }
 
+double GranularBench::one_thread_rate() const {
+  return static_cast<double>(grains) * static_cast<double>(one.steps) / one.seconds;
+}
+
+double GranularBench::one_thread_cpu_rate() const {
+  return static_cast<double>(grains) * static_cast<double>(one.steps) / one.cpu_seconds;
+}
+
+double GranularBench::all_cores_rate() const {
+  return static_cast<double>(copies.size()) * static_cast<double>(grains) * static_cast<double>(one.steps) /
+         slowest_copy_seconds();
+}
+
+double GranularBench::contacts_per_step() const {
+  return static_cast<double>(one.stats.contacts) / static_cast<double>(one.steps);
+}
+
+double GranularBench::wall_contacts_per_step() const {
+  return static_cast<double>(one.stats.wall_contacts) / static_cast<double>(one.steps);
+}
+
 bool GranularBench::copies_identical() const {
   return std::all_of(copies.begin(), copies.end(),
                      [&](const BenchRun& r) { return r.position_checksum == one.position_checksum; });
@@ -149,6 +170,7 @@ bool GranularBench::copies_identical() const {
 
 GranularBench run_granular_bench(const BenchSetup& setup, std::uint64_t steps, unsigned threads) {
   GranularBench out;
+  out.grains = setup.state.size();
   out.one = run_bench_copy(setup, steps);
   out.copies.resize(threads);
   std::latch start(static_cast<std::ptrdiff_t>(threads));

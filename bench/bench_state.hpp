@@ -71,9 +71,19 @@ struct GranularSpec {
 
 /// `run_bench_copy` once alone, then `threads` copies at once (how ensembles use cores).
 struct GranularBench {
+  std::size_t grains = 0;        ///< of the state
   BenchRun one;                  ///< alone on one thread
   std::vector<BenchRun> copies;  ///< concurrently, one per thread
   [[nodiscard]] double slowest_copy_seconds() const;
+  /// Particle-steps per second of the lone run [1/s]: grains x steps / its wall time, and
+  /// per CPU second of its thread.
+  [[nodiscard]] double one_thread_rate() const;
+  [[nodiscard]] double one_thread_cpu_rate() const;
+  /// All cores [1/s]: copies x grains x steps / the slowest copy's wall time.
+  [[nodiscard]] double all_cores_rate() const;
+  /// Grain-grain and grain-wall contacts of the lone run per step [-].
+  [[nodiscard]] double contacts_per_step() const;
+  [[nodiscard]] double wall_contacts_per_step() const;
   /// Every copy ended at the lone run's position checksum.
   [[nodiscard]] bool copies_identical() const;
 };
