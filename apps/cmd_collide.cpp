@@ -3,6 +3,7 @@
 // wall bounces (real force loops and integrator), so anyone can check the calibration.
 #include <fmt/core.h>
 
+#include <initializer_list>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -84,6 +85,14 @@ void run_collide(const CollideOptions& options) {
              " spread over entry phases is the step's discreteness, ~zeta omega dt (1+e))\n");
 }
 
+// An option's choices, spelt as contact::to_string spells them (and the TOML keys take them).
+template <class Choice>
+CLI::CheckedTransformer named(std::initializer_list<Choice> choices) {
+  std::map<std::string, Choice> names;
+  for (const Choice c : choices) names.emplace(contact::to_string(c), c);
+  return CLI::CheckedTransformer(names, CLI::ignore_case);
+}
+
 void register_collide(CLI::App& parent) {
   auto* cmd = parent.add_subcommand("collide", "Check the restitution calibration: damping, "
                                                "collision time and simulated restitution");
@@ -101,26 +110,16 @@ void register_collide(CLI::App& parent) {
   cmd->add_option("--density", o->density, "grain density [kg/m^3]")->capture_default_str();
   cmd->add_option("--phases", o->phases, "entry phases averaged over")->capture_default_str()
       ->check(CLI::Range(1, 100000));
-  const std::map<std::string, contact::DashpotDirection> dashpots{
-      {"full-velocity", contact::DashpotDirection::FullVelocity},
-      {"normal-only", contact::DashpotDirection::NormalOnly}};
+  using contact::DashpotDirection, contact::DampingScheme, contact::AttractiveForce, contact::Calibration;
   cmd->add_option("--dashpot", c.dashpot_direction, "full-velocity | normal-only")
-      ->transform(CLI::CheckedTransformer(dashpots, CLI::ignore_case));
-  const std::map<std::string, contact::DampingScheme> schemes{
-      {"per-pair-restitution", contact::DampingScheme::PerPairRestitution},
-      {"mass-proportional", contact::DampingScheme::MassProportional},
-      {"constant", contact::DampingScheme::Constant}};
+      ->transform(named({DashpotDirection::FullVelocity, DashpotDirection::NormalOnly}));
   cmd->add_option("--damping", c.damping_scheme, "per-pair-restitution | mass-proportional | constant")
-      ->transform(CLI::CheckedTransformer(schemes, CLI::ignore_case));
+      ->transform(named({DampingScheme::PerPairRestitution, DampingScheme::MassProportional, DampingScheme::Constant}));
   cmd->add_option("--constant-damping", c.constant_damping, "gamma for --damping constant [kg/s] (0: calibrate)");
-  const std::map<std::string, contact::AttractiveForce> attractive{
-      {"kept", contact::AttractiveForce::Kept}, {"clipped", contact::AttractiveForce::Clipped}};
   cmd->add_option("--attractive-force", c.attractive_force, "kept | clipped")
-      ->transform(CLI::CheckedTransformer(attractive, CLI::ignore_case));
-  const std::map<std::string, contact::Calibration> calibrations{
-      {"numerical", contact::Calibration::Numerical}, {"closed-form", contact::Calibration::ClosedForm}};
+      ->transform(named({AttractiveForce::Kept, AttractiveForce::Clipped}));
   cmd->add_option("--calibration", c.calibration, "numerical | closed-form")
-      ->transform(CLI::CheckedTransformer(calibrations, CLI::ignore_case));
+      ->transform(named({Calibration::Numerical, Calibration::ClosedForm}));
   cmd->add_flag("--json", options->json, "Print as JSON");
   cmd->callback([options] { run_collide(*options); });
 }
