@@ -130,14 +130,17 @@ void ProgressPrinter::finish(const std::string& text) {
   std::fprintf(stderr, "%s: %s\n", label_.c_str(), text.c_str());
 }
 
-void run_plot_script(const std::string& script, const std::filesystem::path& folder) {
-  const std::string path = std::string(SALTATION_SOURCE_DIR) + "/scripts/" + script;
-  // Debian's interpreter: it has matplotlib and h5py from Debian's packages.
-  // What the script says goes to stderr: stdout is the command's own (reproduce --json).
-  const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}' 1>&2", path, folder.string());
+void run_python_script(const std::string& script, const std::string& arguments, const std::string& what,
+                       const std::string& packages) {
+  const std::string cmd =
+      fmt::format("/usr/bin/python3 '{}/scripts/{}' {} 1>&2", SALTATION_SOURCE_DIR, script, arguments);
   if (std::system(cmd.c_str()) != 0)
-    throw std::runtime_error(fmt::format("plotting failed: {} (are python3-matplotlib and python3-h5py "
-                                         "installed? bash ci/install-deps.sh)", cmd));
+    throw std::runtime_error(
+        fmt::format("{} failed: {} (are {} installed? bash ci/install-deps.sh)", what, cmd, packages));
+}
+
+void run_plot_script(const std::string& script, const std::filesystem::path& folder) {
+  run_python_script(script, fmt::format("'{}'", folder.string()), "plotting", "python3-matplotlib and python3-h5py");
 }
 
 }  // namespace saltation::app

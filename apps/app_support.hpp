@@ -32,9 +32,14 @@ void set_command_line(int argc, char** argv);
 /// at its next sample and exits cleanly). A second signal kills the process as usual.
 [[nodiscard]] const std::atomic<bool>& install_stop_handlers();
 
-/// Runs scripts/<script> of the source tree on `folder` with Debian's /usr/bin/python3 (it
-/// has matplotlib and h5py from Debian's packages); throws std::runtime_error naming the
-/// command and the packages if it fails.
+/// Runs scripts/<script> of the source tree with `arguments` (quoted as the shell needs) under
+/// Debian's /usr/bin/python3 (it has matplotlib and h5py from Debian's packages), its output
+/// to stderr (stdout is the command's own: --json). If it fails, throws std::runtime_error
+/// "<what> failed: <command> (are <packages> installed? ...)".
+void run_python_script(const std::string& script, const std::string& arguments, const std::string& what,
+                       const std::string& packages);
+
+/// run_python_script on `folder` for a plotting script (matplotlib and h5py).
 void run_plot_script(const std::string& script, const std::filesystem::path& folder);
 
 /// The hidden option `--test-signal SIGNAL@TIME[:JOB]` of `run` and `reproduce`, for tests

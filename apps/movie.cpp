@@ -2,9 +2,9 @@
 
 #include <fmt/core.h>
 
-#include <cstdlib>
 #include <stdexcept>
 
+#include "app_support.hpp"
 #include "config_file.hpp"
 #include "io/h5_file.hpp"
 
@@ -21,13 +21,9 @@ void render_movie(const std::filesystem::path& run_h5, const std::filesystem::pa
                                            "time.snapshot_interval=0.005 (for example)", run_h5.string()));
     config = parse_config(f.read_string("/provenance/config"), run_h5.string() + ":/provenance/config");
   }
-  const std::string cmd = fmt::format("/usr/bin/python3 '{}/scripts/render_movie.py' {} 1>&2", SALTATION_SOURCE_DIR,
-                                      reproduction::render_movie_arguments(config, run_h5, out_mp4, options));
-  // Debian's interpreter and ffmpeg: matplotlib's FFMpegWriter pipes the frames to ffmpeg. What
-  // the script says goes to stderr: stdout is the command's own (--json).
-  if (std::system(cmd.c_str()) != 0)
-    throw std::runtime_error(fmt::format("rendering the movie failed: {} (are python3-matplotlib, python3-h5py "
-                                         "and ffmpeg installed? bash ci/install-deps.sh)", cmd));
+  // matplotlib's FFMpegWriter pipes the frames to Debian's ffmpeg.
+  run_python_script("render_movie.py", reproduction::render_movie_arguments(config, run_h5, out_mp4, options),
+                    "rendering the movie", "python3-matplotlib, python3-h5py and ffmpeg");
 }
 
 }  // namespace saltation::app
