@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <stdexcept>
 #include <thread>
 #include <fmt/core.h>
@@ -15,6 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include "config_file.hpp"
+#include "ensemble/rank_threads.hpp"
 
 namespace saltation::app {
 namespace {
@@ -43,6 +45,16 @@ const char* git_commit() { return SALTATION_GIT_COMMIT; }
 
 int worker_threads(int requested) {
   return requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+int rank_worker_threads(int requested, ensemble::Communicator& comm) {
+  return requested > 0 || comm.size() == 1 ? worker_threads(requested) : ensemble::default_rank_threads(comm);
+}
+
+void print_file(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) fmt::print("{}\n", line);
 }
 
 sim::Provenance make_provenance(const sim::SimulationConfig& config) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "ensemble/communicator.hpp"
 #include "sim/config.hpp"
 #include "sim/run.hpp"
 #include "sim/run_files.hpp"
@@ -24,6 +25,13 @@ void set_command_line(int argc, char** argv);
 
 /// Worker threads for a --threads option: the request if > 0, else all cores (at least 1).
 [[nodiscard]] int worker_threads(int requested);
+
+/// The same for a command that runs on MPI ranks: without a request, one rank alone takes
+/// every core, several ranks share their host's (ensemble::default_rank_threads).
+[[nodiscard]] int rank_worker_threads(int requested, ensemble::Communicator& comm);
+
+/// Prints a text file (a folder's summary) to stdout, line by line.
+void print_file(const std::filesystem::path& file);
 
 /// Provenance of a run with this configuration, started now.
 [[nodiscard]] sim::Provenance make_provenance(const sim::SimulationConfig& config);

@@ -91,8 +91,7 @@ void reproduce(const ReproduceArgs& args) {
   request.shear_velocities = args.shear_velocities.empty() ? request.preset.shear_velocities : args.shear_velocities;
   ensemble::Communicator& comm = ensemble::world();
   // Under mpirun every rank takes its share of its host's CPUs unless told otherwise.
-  request.threads = args.threads > 0 || comm.size() == 1 ? app::worker_threads(args.threads)
-                                                         : ensemble::default_rank_threads(comm);
+  request.threads = app::rank_worker_threads(args.threads, comm);
   request.folder = args.out.empty() ? sim::default_reproduction_folder(args.preset) : std::filesystem::path(args.out);
   request.dt_check = !args.no_dt_check;
   request.descent = !args.no_descent;
@@ -181,9 +180,7 @@ void reproduce(const ReproduceArgs& args) {
   if (args.json) {
     fmt::print("{}\n", outcome.fits.dump(2));
   } else {
-    std::ifstream md(folder / "summary.md");
-    std::string line;
-    while (std::getline(md, line)) fmt::print("{}\n", line);
+    app::print_file(folder / "summary.md");
   }
 }
 

@@ -38,8 +38,7 @@ void study_command(const StudyArgs& args) {
     if (std::none_of(spec.variations.begin(), spec.variations.end(), [&](const auto& v) { return v.name == name; }))
       throw std::invalid_argument(fmt::format("--only {}: no such variation in {}", name, args.file));
   ensemble::Communicator& comm = ensemble::world();
-  const int threads = args.threads > 0 || comm.size() == 1 ? app::worker_threads(args.threads)
-                                                            : ensemble::default_rank_threads(comm);
+  const int threads = app::rank_worker_threads(args.threads, comm);
   const std::filesystem::path folder = args.out.empty() ? std::filesystem::path("results") / ("study-" + spec.name)
                                                         : std::filesystem::path(args.out);
   if (comm.rank() == 0) {
@@ -122,9 +121,7 @@ void study_command(const StudyArgs& args) {
   if (args.json) {
     fmt::print("{}\n", out.dump(2));
   } else {
-    std::ifstream md(folder / "study.md");
-    std::string line;
-    while (std::getline(md, line)) fmt::print("{}\n", line);
+    app::print_file(folder / "study.md");
   }
 }
 
