@@ -256,6 +256,11 @@ const std::vector<Key>& keys() {
     t.push_back(real_list("measurement", "wind_probe_diameters", "Heights above h at which u is recorded [d].", FIELD(measurement.wind_probe_diameters)));
     t.push_back(real_list("measurement", "height_offsets_diameters", "Counting family (model.md §8.1): also record M, Q, V, ... for grains above h + each of these [d].", FIELD(measurement.height_offsets_diameters)));
     t.push_back(real_list("measurement", "speed_thresholds", "...and for grains above h faster than each of these [m/s].", FIELD(measurement.speed_thresholds)));
+    // [space]
+    t.push_back(real("space", "slab_length_diameters", "Saturation in space (model.md §11): streamwise slab length [d], each slab with its own Eq. (1) wind, u* and bed height; must divide geometry.length_x_diameters; 0 = one slab (the homogeneous wind).", FIELD(space.slab_length_diameters)));
+    t.push_back(real("space", "shear_velocity_2", "u*_2, the shear velocity over the stretch [stretch_begin_diameters, stretch_end_diameters) of x; wind.shear_velocity blows elsewhere [m/s].", FIELD(space.shear_velocity_2)));
+    t.push_back(real("space", "stretch_begin_diameters", "Where the stretch of u*_2 begins, on a slab boundary in [0, L] [d].", FIELD(space.stretch_begin_diameters)));
+    t.push_back(real("space", "stretch_end_diameters", "Where it ends, on a slab boundary in [stretch_begin_diameters, L] [d]; equal to the begin: no stretch.", FIELD(space.stretch_end_diameters)));
     return t;
   }();
   return table;

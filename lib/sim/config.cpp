@@ -117,6 +117,18 @@ std::vector<std::string> validate(const SimulationConfig& c) {
         "time dt/w of about 5 ms)",
         c.wind.relaxation_weight, kMaxRelaxationWeight));
   append_unreported(errors, c.bed_height.validate());
+  append_unreported(errors, c.space.validate(g.length_x_diameters));
+  if (c.space.slab_count(g.length_x_diameters) > 1) {
+    // Per slab, h comes from the slab's own solid fraction; the geometric h needs the whole
+    // bed's flood fill and the wind-based h a bottom-up wind, neither defined per slab here.
+    using wind::BedHeightDefinition;
+    if (c.bed_height.definition != BedHeightDefinition::SolidFraction &&
+        c.bed_height.definition != BedHeightDefinition::TransportBase)
+      errors.push_back(fmt::format("bed_height.definition = \"{}\" has no per-slab form: with "
+                                   "space.slab_length_diameters = {} (several slabs) allowed \"solid-fraction\" "
+                                   "or \"transport-base\"", wind::to_string(c.bed_height.definition),
+                                   c.space.slab_length_diameters));
+  }
 
   const auto& l = c.launch;
   if (!(l.max_height_diameters > l.min_height_diameters))

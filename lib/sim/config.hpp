@@ -7,6 +7,7 @@
 #include "contact/contact_params.hpp"
 #include "sim/sim_params.hpp"
 #include "wind/bed_height.hpp"
+#include "wind/slab_params.hpp"
 #include "wind/wind_params.hpp"
 
 namespace saltation::sim {
@@ -22,6 +23,7 @@ struct SimulationConfig {
   BedPreparationParams bed_preparation;
   TimeParams time;
   MeasurementParams measurement;
+  wind::SlabParams space;  ///< streamwise slabs and a stretch of u*_2 (model.md §11)
 };
 
 /// Every problem with the configuration, each message naming the field, its value and the

@@ -82,6 +82,12 @@ const std::vector<KeyRange>& key_ranges() {
       {"measurement.speed_thresholds", 1e-6, 100, "m/s",
        [](const SimulationConfig& c) { return c.measurement.speed_thresholds; }},
       {"bed_height.transport_base_offset_diameters", 0, 100, "d", VALUE(bed_height.transport_base_offset_diameters)},
+      // Saturation in space (model.md §11): 0 = one slab; that the length divides the box and
+      // that the stretch lies on slab boundaries inside it is checked by validate().
+      {"space.slab_length_diameters", 0, 1e5, "d", VALUE(space.slab_length_diameters)},
+      {"space.shear_velocity_2", 0.01, 5, "m/s", VALUE(space.shear_velocity_2)},
+      {"space.stretch_begin_diameters", 0, 1e5, "d", VALUE(space.stretch_begin_diameters)},
+      {"space.stretch_end_diameters", 0, 1e5, "d", VALUE(space.stretch_end_diameters)},
   };
   return table;
 }

@@ -36,9 +36,11 @@ Transport measure_transport(const core::ParticleState& state, const core::Period
   return per_area(t, box.footprint());
 }
 
-CountingFamily measure_counting_family(const core::ParticleState& state, const core::PeriodicBox& box,
-                                       double height, const std::vector<double>& offsets,
-                                       const std::vector<double>& speed_thresholds) {
+namespace {
+template <class Each>
+CountingFamily counting_family_of(const core::ParticleState& state, double area, double height,
+                                  const std::vector<double>& offsets,
+                                  const std::vector<double>& speed_thresholds, const Each& each) {
   // One pass: each grain above h goes into the slab between two consecutive (sorted)
   // offsets; the sums above each offset are then the slab sums accumulated from the top.
   // The height moment above offset k follows from the slab sums of m and m (z - h):
@@ -57,8 +59,8 @@ CountingFamily measure_counting_family(const core::ParticleState& state, const c
   // boundary is counted the same way by both.
   std::vector<double> bounds(n_off);
   for (std::size_t k = 0; k < n_off; ++k) bounds[k] = height + sorted[k];
-  for (Eigen::Index i = 0; i < state.position.cols(); ++i) {
-    if (state.position(2, i) <= height) continue;
+  each([&](Eigen::Index i) {
+    if (state.position(2, i) <= height) return;
     const double z = state.position(2, i) - height;
     const double m = state.mass[i], vx = state.velocity(0, i), vz = state.velocity(2, i);
     const auto add = [&](Transport& t) {
@@ -76,8 +78,7 @@ CountingFamily measure_counting_family(const core::ParticleState& state, const c
     const double v2 = state.velocity.col(i).squaredNorm();
     for (std::size_t k = 0; k < n_fast; ++k)
       if (v2 > thresholds2[k]) add(fast[k]);
-  }
-  const double area = box.footprint();
+  });
   const auto shifted_per_area = [area](Transport t, double shift) {
     t.height_moment -= shift * t.mass;
     return per_area(t, area);
@@ -98,6 +99,24 @@ CountingFamily measure_counting_family(const core::ParticleState& state, const c
   out.faster.reserve(n_fast);
   for (const auto& t : fast) out.faster.push_back(per_area(t, area));
   return out;
+}
+}  // namespace
+
+CountingFamily measure_counting_family(const core::ParticleState& state, const core::PeriodicBox& box,
+                                       double height, const std::vector<double>& offsets,
+                                       const std::vector<double>& speed_thresholds) {
+  const auto n = state.position.cols();
+  return counting_family_of(state, box.footprint(), height, offsets, speed_thresholds, [n](auto&& f) {
+    for (Eigen::Index i = 0; i < n; ++i) f(i);
+  });
+}
+
+CountingFamily measure_counting_family(const core::ParticleState& state, std::span<const Eigen::Index> members,
+                                       double area, double height, const std::vector<double>& offsets,
+                                       const std::vector<double>& speed_thresholds) {
+  return counting_family_of(state, area, height, offsets, speed_thresholds, [members](auto&& f) {
+    for (const Eigen::Index i : members) f(i);
+  });
 }
 
 std::string offset_selection_name(double offset_diameters) { return fmt::format("above_{}d", offset_diameters); }

@@ -3,6 +3,7 @@
 // "above the bed" for every meaning of that phrase at once, and vertical profiles.
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -51,6 +52,13 @@ struct CountingFamily {
 [[nodiscard]] CountingFamily measure_counting_family(const core::ParticleState& state,
                                                      const core::PeriodicBox& box, double height,
                                                      const std::vector<double>& offsets,
+                                                     const std::vector<double>& speed_thresholds);
+
+/// The same for the grains `members` only (one slab, model.md §11; increasing index order),
+/// per unit of the footprint `area` [m^2] (the slab's).
+[[nodiscard]] CountingFamily measure_counting_family(const core::ParticleState& state,
+                                                     std::span<const Eigen::Index> members, double area,
+                                                     double height, const std::vector<double>& offsets,
                                                      const std::vector<double>& speed_thresholds);
 
 /// Series-name suffixes of the family (docs/output-format.md): "above_<k>d" for an offset of

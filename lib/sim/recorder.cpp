@@ -15,6 +15,15 @@ void TimeSeries::append(const std::string& name, double value, const std::string
   it->second.push_back(value);
 }
 
+void SlabSeries::append(const std::string& name, std::vector<double> row, const std::string& unit) {
+  auto [it, inserted] = rows.try_emplace(name);
+  if (inserted) {
+    names.push_back(name);
+    units[name] = unit;
+  }
+  it->second.push_back(std::move(row));
+}
+
 std::size_t TimeSeries::length() const {
   return names.empty() ? 0 : columns.at(names.front()).size();
 }
@@ -30,6 +39,13 @@ Recorder::Recorder(const SimulationConfig& config)
     offsets_.push_back(k * config.grains.sizes.mean_diameter);
   }
   for (const double v : config.measurement.speed_thresholds) selections_.push_back(speed_selection_name(v));
+  const double length_d = resolve_geometry(config.geometry).length_x_diameters;
+  const std::size_t slabs = config.space.slab_count(length_d);
+  if (slabs > 1) {
+    slabs_.slab_length = length_d * config.grains.sizes.mean_diameter / static_cast<double>(slabs);
+    for (std::size_t j = 0; j < slabs; ++j) slabs_.x.push_back((static_cast<double>(j) + 0.5) * slabs_.slab_length);
+    slabs_.shear_velocity = config.space.slab_shear_velocities(config.wind.shear_velocity, length_d);
+  }
 }
 
 namespace {
@@ -92,11 +108,55 @@ void Recorder::sample(Simulation& sim) {
   series_.append("wind_unconverged_steps", static_cast<double>(diag.wind_unconverged_steps), "1");
   series_.append("wind_round_off_steps", static_cast<double>(diag.wind_round_off_steps), "1");
   series_.append("neighbor_rebuilds", static_cast<double>(diag.neighbor_rebuilds), "1");
-  series_.append("fluid_bed_stress", sim.wind().last_report().fluid_bed_stress, "Pa");
+  // Several slabs: the mean of the slabs' stresses (the wind probes below are slab 0's).
+  series_.append("fluid_bed_stress", sim.slab_wind().last_report().fluid_bed_stress, "Pa");
+  if (!slabs_.x.empty()) sample_slabs(sim);
   for (const double zd : config_.measurement.wind_probe_diameters) {
     series_.append(fmt::format("wind_at_{:g}d", zd), sim.wind().wind_speed(sim.bed_height() + zd * d),
                    "m/s");
   }
+}
+
+void Recorder::sample_slabs(const Simulation& sim) {
+  // Per slab, the same counting definitions as the box's series, above the slab's own h:
+  // M, Q, V above h (offset 0), the counting family above h + each offset and faster than
+  // each threshold (model.md §8.1).
+  const std::size_t n = slabs_.x.size();
+  const double area = slabs_.slab_length * sim.box().length_y;
+  std::vector<double> offsets{0.0};
+  offsets.insert(offsets.end(), offsets_.begin(), offsets_.end());
+  const auto& thresholds = config_.measurement.speed_thresholds;
+  std::map<std::string, std::vector<double>> row;
+  std::vector<std::pair<std::string, std::string>> order;  // name, unit: recording order
+  const auto put = [&](const std::string& name, std::size_t j, double v, const char* unit) {
+    auto [it, inserted] = row.try_emplace(name, n, 0.0);
+    if (inserted) order.emplace_back(name, unit);
+    it->second[j] = v;
+  };
+  const auto put_transport = [&](const std::string& suffix, std::size_t j, const Transport& t, bool moments) {
+    put("M" + suffix, j, t.mass, "kg/m^2");
+    put("Q" + suffix, j, t.flux, "kg/(m s)");
+    put("V" + suffix, j, t.mass > 0 ? t.flux / t.mass : 0.0, "m/s");
+    put("grains" + suffix, j, static_cast<double>(t.grains), "1");
+    if (!moments) return;
+    put("Mvx2" + suffix, j, t.second_moment, "kg/s^2");
+    put("Mvz2" + suffix, j, t.vertical_second_moment, "kg/s^2");
+    put("Mz" + suffix, j, t.height_moment, "kg/m");
+  };
+  const auto heights = sim.slab_bed_heights();
+  for (std::size_t j = 0; j < n; ++j) {
+    const CountingFamily family = measure_counting_family(sim.state(), sim.slab_partition().members(j), area,
+                                                          heights[j], offsets, thresholds);
+    put("bed_height", j, heights[j], "m");
+    put_transport("", j, family.above[0], false);
+    for (std::size_t k = 1; k < offsets.size(); ++k)
+      put_transport("_" + selections_[kSelectionCount + k - 1], j, family.above[k], true);
+    for (std::size_t k = 0; k < thresholds.size(); ++k)
+      put_transport("_" + selections_[kSelectionCount + offsets_.size() + k], j, family.faster[k], false);
+    put("fluid_bed_stress", j, sim.slab_wind().slab(j).last_report().fluid_bed_stress, "Pa");
+  }
+  slabs_.times.push_back(sim.time());
+  for (auto& [name, unit] : order) slabs_.append(name, std::move(row[name]), unit);
 }
 
 void Recorder::sample_profiles(const Simulation& sim) {

@@ -29,6 +29,20 @@ struct ProfileSeries {
   std::vector<std::vector<double>> density, momentum, second_moment, wind;
 };
 
+/// Several slabs (model.md §11): per sample, one value per slab of each named quantity
+/// (written as /slabs/<name>, rows = sample times, columns = slabs; docs/output-format.md).
+struct SlabSeries {
+  double slab_length = 0.0;                ///< [m]
+  std::vector<double> x;                   ///< slab centres [m]; empty: one slab, none recorded
+  std::vector<double> shear_velocity;      ///< u* of each slab [m/s]
+  std::vector<double> times;               ///< [s]
+  std::vector<std::string> names;          ///< in recording order
+  std::map<std::string, std::vector<std::vector<double>>> rows;  ///< name -> [sample][slab]
+  std::map<std::string, std::string> units;
+
+  void append(const std::string& name, std::vector<double> row, const std::string& unit);
+};
+
 /// Particle snapshots (positions, velocities, diameters) at time.snapshot_interval.
 struct Snapshot {
   double time = 0.0;  ///< [s]
@@ -50,6 +64,8 @@ class Recorder {
   [[nodiscard]] const ProfileSeries& profiles() const { return profiles_; }
   TimeSeries& series() { return series_; }
   ProfileSeries& profiles() { return profiles_; }
+  [[nodiscard]] const SlabSeries& slabs() const { return slabs_; }
+  SlabSeries& slabs() { return slabs_; }
   [[nodiscard]] const std::vector<Snapshot>& snapshots() const { return snapshots_; }
   /// Every selection suffix with M_, Q_, V_, Mvx2_ and grains_ series, in recording order:
   /// the four of kSelectionNames, then the counting family (written as the /timeseries
@@ -58,10 +74,13 @@ class Recorder {
   std::vector<Snapshot>& snapshots() { return snapshots_; }
 
  private:
+  void sample_slabs(const Simulation& sim);
+
   SimulationConfig config_;
   std::size_t profile_bins_;
   TimeSeries series_;
   ProfileSeries profiles_;
+  SlabSeries slabs_;
   std::vector<Snapshot> snapshots_;
   std::vector<std::string> selections_;
   std::vector<double> offsets_;  ///< the counting family's offsets [m]

@@ -42,6 +42,7 @@ RunOutcome run_from(const SimulationConfig& config, const RunOptions& options,
     sim = std::make_unique<Simulation>(config, std::move(c.state), Forcing::Wind, c.resume);
     recorder.series() = std::move(c.series);
     recorder.profiles() = std::move(c.profiles);
+    recorder.slabs() = std::move(c.slabs);
     recorder.snapshots() = std::move(c.snapshots);
     // Where this run starts, as the files record it (tests compare it with the checkpoint's).
     provenance.resumed_from = std::move(c.resumed_from);

@@ -21,6 +21,8 @@ constexpr const char* kCheckpointKind = "saltation-checkpoint";
 constexpr const char* kRunKind = "saltation-run";
 constexpr std::int64_t kFormatVersion = 1;
 
+std::string join_names(const std::vector<std::string>& names);
+
 void write_file_header(io::H5File& f, const Provenance& p, const char* kind) {
   f.set_attribute("/", "kind", kind);
   f.set_attribute("/", "format_version", kFormatVersion);
@@ -139,6 +141,39 @@ ProfileSeries read_profiles(const io::H5File& f) {
   return p;
 }
 
+// Several slabs only (model.md §11): a homogeneous run's file has no /slabs, as before.
+void write_slabs(io::H5File& f, const SlabSeries& s) {
+  if (s.x.empty()) return;
+  f.create_group("/slabs");
+  f.set_attribute("/slabs", "slab_length", s.slab_length);
+  f.set_attribute("/slabs", "order", join_names(s.names));
+  f.write("/slabs/x", s.x, "m");
+  f.write("/slabs/shear_velocity", s.shear_velocity, "m/s");
+  f.write("/slabs/time", s.times, "s");
+  for (const auto& name : s.names)
+    f.write_matrix("/slabs/" + name, rows_to_matrix(s.rows.at(name)), {.units = s.units.at(name)});
+}
+
+SlabSeries read_slabs(const io::H5File& f) {
+  SlabSeries s;
+  if (!f.exists("/slabs")) return s;
+  s.slab_length = f.attribute_double("/slabs", "slab_length");
+  s.x = f.read_vector("/slabs/x");
+  s.shear_velocity = f.read_vector("/slabs/shear_velocity");
+  s.times = f.read_vector("/slabs/time");
+  const std::string order = f.attribute_string("/slabs", "order");
+  for (std::size_t start = 0; start < order.size();) {
+    const auto end = order.find(',', start);
+    const std::string name = order.substr(start, end == std::string::npos ? end : end - start);
+    s.names.push_back(name);
+    s.rows[name] = s.times.empty() ? std::vector<std::vector<double>>{} : matrix_to_rows(f.read_matrix("/slabs/" + name));
+    s.units[name] = f.attribute_string("/slabs/" + name, "units");
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return s;
+}
+
 void write_snapshots(io::H5File& f, const std::vector<Snapshot>& snapshots) {
   for (std::size_t k = 0; k < snapshots.size(); ++k)
     io::write_snapshot(f, k, snapshots[k].state, snapshots[k].time);
@@ -247,10 +282,13 @@ void save_checkpoint(const std::filesystem::path& path, const Simulation& sim, c
   f.set_attribute("/checkpoint", "neighbor_query_work", static_cast<std::int64_t>(r.neighbor_query_work));
   const std::vector<std::int64_t> fixed(r.fixed_grains.begin(), r.fixed_grains.end());
   f.write("/checkpoint/fixed_grains", std::span<const std::int64_t>(fixed));
+  // Several slabs only (model.md §11), so that a homogeneous run's checkpoint is unchanged.
+  if (!r.slab_bed_heights.empty()) f.write("/checkpoint/slab_bed_heights", r.slab_bed_heights, "m");
   write_series(f, "/timeseries", recorder.series());
   f.set_attribute("/timeseries", "order", join_names(recorder.series().names));
   f.set_attribute("/timeseries", "selections", join_names(recorder.selections()));
   write_profiles(f, recorder.profiles());
+  write_slabs(f, recorder.slabs());
   write_snapshots(f, recorder.snapshots());
   f.commit();
 }
@@ -287,8 +325,10 @@ Checkpoint load_checkpoint(const std::filesystem::path& path) {
                                            "[0, {})", path.string(), i, c.state.size()));
     c.resume.fixed_grains.push_back(static_cast<std::uint32_t>(i));
   }
+  if (f.exists("/checkpoint/slab_bed_heights")) c.resume.slab_bed_heights = f.read_vector("/checkpoint/slab_bed_heights");
   c.series = read_series(f, "/timeseries");
   c.profiles = read_profiles(f);
+  c.slabs = read_slabs(f);
   c.snapshots = read_snapshots(f);
   c.config_toml = f.read_string("/provenance/config");
   if (f.exists("/provenance/resumed_from")) c.resumed_from = f.read_vector("/provenance/resumed_from");
@@ -303,6 +343,7 @@ void write_run_output(const std::filesystem::path& path, const Simulation& sim,
   f.set_attribute("/timeseries", "order", join_names(recorder.series().names));
   f.set_attribute("/timeseries", "selections", join_names(recorder.selections()));
   write_profiles(f, recorder.profiles());
+  write_slabs(f, recorder.slabs());
   write_state(f, "/final_state", sim.state());
   f.set_attribute("/final_state", "time", sim.time());
   f.set_attribute("/", "time_step", sim.time_step());

@@ -56,6 +56,7 @@ struct Checkpoint {
   ResumeState resume;
   TimeSeries series;
   ProfileSeries profiles;
+  SlabSeries slabs;
   std::vector<Snapshot> snapshots;
   std::string config_toml;
   std::vector<double> resumed_from;  ///< the resumes before it (Provenance::resumed_from)

@@ -50,6 +50,17 @@ wind::WindParams bottom_wind_params(const SimulationConfig& config) {
 // u* = 1.8 m/s (0.6 s from the paper's bed), 0.25 ran in 29 s, 0.05 in 44 s, 0.5 in 70 s.
 constexpr double kMoverFraction = 0.25;
 
+std::vector<double> slab_shear_velocities(const SimulationConfig& config) {
+  return config.space.slab_shear_velocities(config.wind.shear_velocity,
+                                            resolve_geometry(config.geometry).length_x_diameters);
+}
+
+core::PeriodicBox slab_box(const SimulationConfig& config) {
+  core::PeriodicBox b = make_box(config);
+  b.length_x /= static_cast<double>(config.space.slab_count(resolve_geometry(config.geometry).length_x_diameters));
+  return b;
+}
+
 std::uint64_t steps_in(double interval, double dt) {
   return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval / dt)));
 }
@@ -72,8 +83,11 @@ Simulation::Simulation(const SimulationConfig& config, core::ParticleState state
                                      core::sphere_mass(config.grains.sizes.mean_diameter,
                                                        config.grains.density))),
       neighbors_(kSkinDiameters * config.grains.sizes.mean_diameter, kMoverFraction),
-      wind_(config.wind, box_),
+      wind_(config.wind, slab_shear_velocities(config), box_),
       bed_(bed_height_params(config), box_),
+      partition_(box_.length_x, wind_.count()),
+      slab_bed_heights_(wind_.count() > 1 ? wind_.count() : 0, 0.0),
+      slab_bed_(bed_height_params(config), slab_box(config)),
       bottom_wind_(bottom_wind_params(config), box_),
       bed_height_every_(steps_in(config.time.bed_height_interval, dt_)) {
   // Held from the start of a run, i.e. after bed preparation (sim_params.hpp): holding
@@ -83,6 +97,7 @@ Simulation::Simulation(const SimulationConfig& config, core::ParticleState state
     for (std::uint32_t i = 0; i < state_.size(); ++i)
       if (state_.position(2, i) < z_fix) fixed_grains_.push_back(i);
   }
+  if (slab_count() > 1) partition_.assign(state_);
 }
 
 Simulation::Simulation(const SimulationConfig& config, core::ParticleState state, Forcing forcing,
@@ -93,6 +108,12 @@ Simulation::Simulation(const SimulationConfig& config, core::ParticleState state
   bed_height_ = resume.bed_height;
   next_bed_height_step_ = resume.next_bed_height_step;
   wind_.restore_state(resume.wind_state);
+  if (slab_count() > 1) {
+    if (resume.slab_bed_heights.size() != slab_count())
+      throw std::invalid_argument(fmt::format("resume: {} slab bed heights for {} slabs",
+                                              resume.slab_bed_heights.size(), slab_count()));
+    slab_bed_heights_ = resume.slab_bed_heights;
+  }
   if (config.run.bottom_layer == BottomLayer::Fixed) {
     for (const auto i : resume.fixed_grains)
       if (i >= state_.size())
@@ -112,6 +133,7 @@ void Simulation::step() {
   hold_fixed_grains();
   integrate::drift(state_.position, state_.velocity, dt_);
   for (Eigen::Index i = 0; i < state_.position.cols(); ++i) box_.wrap(state_.position.col(i));
+  if (slab_count() > 1) partition_.assign(state_);
   time_ += dt_;
   ++step_;
   if (step_ >= next_bed_height_step_) update_bed_height();
@@ -133,8 +155,8 @@ void Simulation::compute_forces() {
   diagnostics_.max_overlap_ratio = std::max(diagnostics_.max_overlap_ratio, stats.max_overlap_ratio);
   diagnostics_.deep_overlaps += stats.deep_overlaps;
   if (forcing_ == Forcing::Wind) {
-    const wind::WindStepReport report =
-        wind_.apply(state_, state_.velocity, bed_height_, time_, state_.force);
+    const wind::WindStepReport report = wind_.apply(state_, state_.velocity, slab_bed_heights(),
+                                                    slab_count() > 1 ? &partition_ : nullptr, time_, state_.force);
     diagnostics_.imaginary_root_cells += report.imaginary_root_cells;
     diagnostics_.wind_sweeps += report.sweeps;
     if (!report.converged) ++diagnostics_.wind_unconverged_steps;
@@ -147,7 +169,17 @@ void Simulation::compute_forces() {
 void Simulation::update_bed_height() {
   // Bed preparation has no wind, so nothing depends on h there.
   if (forcing_ != Forcing::Wind) return;
-  bed_height_ = bed_height_by(config_.bed_height.definition);
+  if (slab_count() == 1) {
+    bed_height_ = bed_height_by(config_.bed_height.definition);
+  } else {
+    // Each slab's own h (model.md §11); the box's h is their mean (equal footprints).
+    double sum = 0.0;
+    for (std::size_t j = 0; j < slab_count(); ++j) {
+      slab_bed_heights_[j] = slab_bed_.height(state_, partition_.members(j));
+      sum += slab_bed_heights_[j];
+    }
+    bed_height_ = sum / static_cast<double>(slab_count());
+  }
   next_bed_height_step_ = step_ + bed_height_every_;
 }
 
@@ -249,7 +281,8 @@ ResumeState Simulation::resume_state() const {
                      .wind_state = wind_.save_state(),
                      .neighbor_reference = neighbors_.reference_positions(),
                      .neighbor_query_work = neighbors_.query_work(),
-                     .fixed_grains = fixed_grains_};
+                     .fixed_grains = fixed_grains_,
+                     .slab_bed_heights = slab_bed_heights_};
 }
 
 }  // namespace saltation::sim

@@ -3,6 +3,7 @@
 // step() is the method section of the paper in code (see simulation.cpp).
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "contact/contact_law.hpp"
@@ -12,6 +13,8 @@
 #include "sim/config.hpp"
 #include "wind/bed_height.hpp"
 #include "wind/coupled_wind.hpp"
+#include "wind/slab_partition.hpp"
+#include "wind/slab_wind.hpp"
 
 namespace saltation::sim {
 
@@ -48,6 +51,8 @@ struct ResumeState {
   /// run.bottom_layer = "fixed": the held grains, chosen once from the start of the run
   /// (choosing them again from a later state can pick a different set).
   std::vector<std::uint32_t> fixed_grains;
+  /// Several slabs (model.md §11): each slab's h used by the dynamics [m]; empty for one.
+  std::vector<double> slab_bed_heights;
 };
 
 class Simulation {
@@ -67,7 +72,17 @@ class Simulation {
   [[nodiscard]] const core::ParticleState& state() const { return state_; }
   [[nodiscard]] const core::PeriodicBox& box() const { return box_; }
   [[nodiscard]] const SimulationConfig& config() const { return config_; }
-  [[nodiscard]] const wind::CoupledWind& wind() const { return wind_; }
+  /// The wind of slab 0: with one slab (the default) the box's homogeneous wind.
+  [[nodiscard]] const wind::CoupledWind& wind() const { return wind_.slab(0); }
+  /// Every slab's wind (model.md §11).
+  [[nodiscard]] const wind::SlabWind& slab_wind() const { return wind_; }
+  [[nodiscard]] std::size_t slab_count() const { return wind_.count(); }
+  /// Several slabs: which slab holds each grain, for the current state.
+  [[nodiscard]] const wind::SlabPartition& slab_partition() const { return partition_; }
+  /// h of each slab used by the dynamics [m]; with one slab, bed_height().
+  [[nodiscard]] std::span<const double> slab_bed_heights() const {
+    return slab_count() == 1 ? std::span<const double>(&bed_height_, 1) : std::span<const double>(slab_bed_heights_);
+  }
   [[nodiscard]] double time() const { return time_; }
   [[nodiscard]] std::uint64_t step_count() const { return step_; }
   [[nodiscard]] double time_step() const { return dt_; }
@@ -109,8 +124,13 @@ class Simulation {
   double dt_;
   contact::ContactLaw law_;
   neighbor::MoverAwareVerletList neighbors_;
-  wind::CoupledWind wind_;
+  wind::SlabWind wind_;
   wind::BedHeight bed_;
+  // Several slabs (model.md §11): the grains' slabs (assigned after each drift), each slab's
+  // h and the bed-height workspace over one slab's footprint.
+  wind::SlabPartition partition_;
+  std::vector<double> slab_bed_heights_;
+  wind::BedHeight slab_bed_;
   // The Wind definition of h needs a profile computed from z = 0 with drag on all grains;
   // this second wind and its scratch forces exist only for it.
   wind::CoupledWind bottom_wind_;

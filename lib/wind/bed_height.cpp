@@ -65,14 +65,28 @@ double cap_volume_below(double r, double t) {
 }  // namespace
 
 const SolidFractionProfile& BedHeight::solid_fraction(const core::ParticleState& state) {
+  const auto n = static_cast<Eigen::Index>(state.size());
+  return solid_fraction_of(state, [n](auto&& f) {
+    for (Eigen::Index i = 0; i < n; ++i) f(i);
+  });
+}
+
+const SolidFractionProfile& BedHeight::solid_fraction(const core::ParticleState& state,
+                                                      std::span<const Eigen::Index> members) {
+  return solid_fraction_of(state, [members](auto&& f) {
+    for (const Eigen::Index i : members) f(i);
+  });
+}
+
+template <class Each>
+const SolidFractionProfile& BedHeight::solid_fraction_of(const core::ParticleState& state, const Each& each) {
   const double dz = profile_.bin_height;
   double top = 0.0;
-  const auto n = static_cast<Eigen::Index>(state.size());
-  for (Eigen::Index i = 0; i < n; ++i) top = std::max(top, state.position(2, i) + state.radius[i]);
+  each([&](Eigen::Index i) { top = std::max(top, state.position(2, i) + state.radius[i]); });
   const auto bins = static_cast<std::size_t>(std::ceil(top / dz)) + 1;
   profile_.fraction.assign(bins, 0.0);
   const double norm = 1.0 / (box_.footprint() * dz);
-  for (Eigen::Index i = 0; i < n; ++i) {
+  each([&](Eigen::Index i) {
     const double z = state.position(2, i), r = state.radius[i];
     const auto first = static_cast<std::ptrdiff_t>(std::floor(std::max(0.0, z - r) / dz));
     const auto last = static_cast<std::ptrdiff_t>(std::floor((z + r) / dz));
@@ -82,7 +96,7 @@ const SolidFractionProfile& BedHeight::solid_fraction(const core::ParticleState&
       profile_.fraction[static_cast<std::size_t>(k)] += (above - below) * norm;
       below = above;
     }
-  }
+  });
   // phi_b: the largest moving average over the bulk window.
   const auto window = std::max<std::size_t>(
       1, static_cast<std::size_t>(std::lround(params_.bulk_window_fraction / params_.grid_spacing_fraction)));
@@ -224,6 +238,18 @@ double BedHeight::height(const core::ParticleState& state,
       return wind_height(wind_speed, shear_velocity, z_max);
   }
   return 0.0;
+}
+
+double BedHeight::height(const core::ParticleState& state, std::span<const Eigen::Index> members) {
+  const double offset = params_.definition == BedHeightDefinition::TransportBase
+                            ? params_.transport_base_offset_diameters * params_.mean_diameter
+                            : 0.0;
+  if (params_.definition != BedHeightDefinition::SolidFraction &&
+      params_.definition != BedHeightDefinition::TransportBase)
+    throw std::invalid_argument(fmt::format("BedHeight::height: the {} definition has no per-slab form",
+                                            to_string(params_.definition)));
+  (void)solid_fraction(state, members);
+  return solid_fraction_height() + offset;
 }
 
 }  // namespace saltation::wind

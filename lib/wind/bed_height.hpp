@@ -10,6 +10,7 @@
 //    touching grains (gaps up to contact_gap_fraction d), so grains aloft do not count.
 #include <cstddef>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,10 @@ class BedHeight {
 
   /// phi(z) with exact sphere-slab volumes and phi_b; O(grains * d/dz + bins).
   const SolidFractionProfile& solid_fraction(const core::ParticleState& state);
+  /// phi(z) of the grains `members` only (one slab, model.md §11), over the footprint of the
+  /// box given to the constructor (the slab's).
+  const SolidFractionProfile& solid_fraction(const core::ParticleState& state,
+                                             std::span<const Eigen::Index> members);
 
   /// h of the SolidFraction definition from the last solid_fraction() [m].
   [[nodiscard]] double solid_fraction_height() const;
@@ -79,9 +84,17 @@ class BedHeight {
                               const std::function<double(double)>& wind_speed = {},
                               double shear_velocity = 0.0, double z_max = 0.0);
 
+  /// The configured definition for the grains `members` of one slab (model.md §11):
+  /// SolidFraction or TransportBase (throws std::invalid_argument for the others, which
+  /// need a whole-box flood fill or a bottom-up wind).
+  [[nodiscard]] double height(const core::ParticleState& state, std::span<const Eigen::Index> members);
+
   [[nodiscard]] const BedHeightParams& params() const { return params_; }
 
  private:
+  template <class Each>
+  const SolidFractionProfile& solid_fraction_of(const core::ParticleState& state, const Each& each);
+
   BedHeightParams params_;
   core::PeriodicBox box_;
   SolidFractionProfile profile_;

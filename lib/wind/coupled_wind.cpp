@@ -102,17 +102,13 @@ void CoupledWind::restore_state(std::span<const double> saved) {
 // grain aloft and a log per occupied cell in every step were a quarter of the wind's
 // instructions at u* = 1.2 m/s): the same expressions, so the same bits, as computed afresh.
 const DragFactors& CoupledWind::grain_factors(const core::ParticleState& state, Eigen::Index i) {
-  const auto n = static_cast<std::size_t>(state.size());
-  if (factor_radius_.size() != n) {
-    factor_radius_.assign(n, 0.0);
-    grain_factors_.assign(n, DragFactors{});
-  }
+  GrainDragCache& cache = *cache_;
   const auto k = static_cast<std::size_t>(i);
-  if (factor_radius_[k] != state.radius[i]) {  // not made yet, or for another radius
-    factor_radius_[k] = state.radius[i];
-    grain_factors_[k] = drag_factors(2.0 * state.radius[i], params_.drag);
+  if (cache.radius[k] != state.radius[i]) {  // not made yet, or for another radius
+    cache.radius[k] = state.radius[i];
+    cache.factors[k] = drag_factors(2.0 * state.radius[i], params_.drag);
   }
-  return grain_factors_[k];
+  return cache.factors[k];
 }
 
 double CoupledWind::log_top_of(std::size_t cell) {
@@ -122,21 +118,58 @@ double CoupledWind::log_top_of(std::size_t cell) {
   return log_top_[cell];
 }
 
+namespace {
+// The grains a wind sees. AllOf: every grain of the state (the homogeneous wind); SlabOf:
+// those of one slab (model.md §11). Both visit grains in increasing index order.
+struct AllOf {
+  Eigen::Index n;
+  [[nodiscard]] bool holds(Eigen::Index i) const { return i < n; }
+  template <class F>
+  void each(F&& f) const {
+    for (Eigen::Index i = 0; i < n; ++i) f(i);
+  }
+};
+struct SlabOf {
+  Eigen::Index n;
+  const GrainSubset& subset;
+  [[nodiscard]] bool holds(Eigen::Index i) const {
+    return i < n && subset.slab_of[static_cast<std::size_t>(i)] == subset.slab;
+  }
+  template <class F>
+  void each(F&& f) const {
+    for (const Eigen::Index i : subset.members) f(i);
+  }
+};
+}  // namespace
+
 void CoupledWind::gather(const core::ParticleState& state, const Eigen::Matrix3Xd& v,
                          double bed_height) {
+  cache_ = &own_cache_;
+  gather_impl(state, v, bed_height, AllOf{static_cast<Eigen::Index>(state.size())});
+}
+
+template <class Grains>
+void CoupledWind::gather_impl(const core::ParticleState& state, const Eigen::Matrix3Xd& v,
+                              double bed_height, const Grains& grains) {
   bed_height_ = bed_height;
   const double z0 = params_.roughness_length, dz = params_.grid_spacing;
   const double bottom = bed_height + z0;
   order_.clear();
   below_.clear();
   const auto n = static_cast<Eigen::Index>(state.size());
+  if (cache_->radius.size() != static_cast<std::size_t>(n)) {
+    cache_->radius.assign(static_cast<std::size_t>(n), 0.0);
+    cache_->factors.assign(static_cast<std::size_t>(n), DragFactors{});
+  }
   // Height, then index: a strict total order, so the result does not depend on the sort.
   // The grains still aloft go first in the previous step's order (heights change little in
   // a step, so that order is nearly sorted), then those that rose above h + z_0; insertion
   // sort then costs about one pass, where std::sort from scratch was 1.6 % of the step.
-  listed_.assign(static_cast<std::size_t>(n), 0);
+  // listed_ is cleared after use rather than refilled, so that a slab's wind costs its own
+  // grains, not the whole box's.
+  if (listed_.size() != static_cast<std::size_t>(n)) listed_.assign(static_cast<std::size_t>(n), 0);
   for (const Eigen::Index i : grain_) {
-    if (i >= n) continue;  // another, smaller state than last time
+    if (!grains.holds(i)) continue;  // another, smaller state, or a grain that left the slab
     const double z = state.position(2, i);
     if (z > bottom) {
       order_.emplace_back(z, i);
@@ -144,14 +177,15 @@ void CoupledWind::gather(const core::ParticleState& state, const Eigen::Matrix3X
     }
   }
   const std::size_t kept = order_.size();
-  for (Eigen::Index i = 0; i < n; ++i) {
+  grains.each([&](Eigen::Index i) {
     const double z = state.position(2, i);
     if (z > bottom) {
       if (!listed_[static_cast<std::size_t>(i)]) order_.emplace_back(z, i);
     } else if (params_.drag_application == DragApplication::AllGrains) {
       below_.push_back(i);
     }
-  }
+  });
+  for (std::size_t g = 0; g < kept; ++g) listed_[static_cast<std::size_t>(order_[g].second)] = 0;
   // Many newcomers (the first step, a restored state) would make insertion sort quadratic.
   if (order_.size() - kept > 64) {
     std::sort(order_.begin(), order_.end());
@@ -460,6 +494,26 @@ void CoupledWind::relax(WindStepReport& report, double time) {
 WindStepReport CoupledWind::apply(const core::ParticleState& state,
                                   const Eigen::Matrix3Xd& half_step_velocity, double bed_height,
                                   double time, Eigen::Matrix3Xd& force) {
+  cache_ = &own_cache_;
+  return apply_impl(state, half_step_velocity, bed_height, time, force,
+                    AllOf{static_cast<Eigen::Index>(state.size())});
+}
+
+WindStepReport CoupledWind::apply(const core::ParticleState& state,
+                                  const Eigen::Matrix3Xd& half_step_velocity, double bed_height,
+                                  double time, Eigen::Matrix3Xd& force, const GrainSubset& subset) {
+  if (subset.slab_of.size() != state.size())
+    throw std::invalid_argument(fmt::format("CoupledWind::apply: {} grains but {} slab assignments",
+                                            state.size(), subset.slab_of.size()));
+  cache_ = subset.cache ? subset.cache : &own_cache_;
+  return apply_impl(state, half_step_velocity, bed_height, time, force,
+                    SlabOf{static_cast<Eigen::Index>(state.size()), subset});
+}
+
+template <class Grains>
+WindStepReport CoupledWind::apply_impl(const core::ParticleState& state,
+                                       const Eigen::Matrix3Xd& half_step_velocity, double bed_height,
+                                       double time, Eigen::Matrix3Xd& force, const Grains& grains) {
   if (half_step_velocity.cols() != static_cast<Eigen::Index>(state.size()) ||
       force.cols() != static_cast<Eigen::Index>(state.size()))
     throw std::invalid_argument(fmt::format(
@@ -468,7 +522,7 @@ WindStepReport CoupledWind::apply(const core::ParticleState& state,
   if (!std::isfinite(bed_height))
     throw std::invalid_argument(fmt::format("CoupledWind::apply: bed_height = {} m", bed_height));
   WindStepReport report;
-  gather(state, half_step_velocity, bed_height);
+  gather_impl(state, half_step_velocity, bed_height, grains);
   report.grains_aloft = grain_.size();
   const bool due = !have_update_ || params_.update_interval <= 0.0 ||
                    time - last_update_time_ >= params_.update_interval * (1.0 - 1e-9);

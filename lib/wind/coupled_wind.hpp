@@ -13,6 +13,7 @@
 // cbrt + sqrt per grain aloft.
 #include <Eigen/Core>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <utility>
 #include <vector>
@@ -24,6 +25,23 @@
 #include "wind/wind_profile.hpp"
 
 namespace saltation::wind {
+
+/// Drag factors per grain index with the radius each was made for: constants of the run,
+/// shared by the slab winds of one box (SlabWind) so that memory stays one entry per grain.
+struct GrainDragCache {
+  std::vector<double> radius;        ///< [m]; 0 = not made yet
+  std::vector<DragFactors> factors;
+};
+
+/// The grains one CoupledWind sees when the box is split into slabs (model.md §11): those of
+/// slab `slab`. `members` lists them in increasing index order; `slab_of` gives every
+/// grain's slab (wind/slab_partition.hpp).
+struct GrainSubset {
+  std::span<const Eigen::Index> members;
+  std::span<const std::uint32_t> slab_of;
+  std::uint32_t slab = 0;
+  GrainDragCache* cache = nullptr;  ///< shared factors; nullptr: the wind's own
+};
 
 struct WindStepReport {
   int sweeps = 0;          ///< upward sweeps of the grains this step [-]
@@ -55,6 +73,10 @@ class CoupledWind {
   /// is detected; RootFind reports non-convergence in the report instead.
   WindStepReport apply(const core::ParticleState& state, const Eigen::Matrix3Xd& half_step_velocity,
                        double bed_height, double time, Eigen::Matrix3Xd& force);
+  /// As apply() above, for the grains of one slab only (model.md §11): the footprint given
+  /// to the constructor is the slab's, and grains outside the subset get no drag from it.
+  WindStepReport apply(const core::ParticleState& state, const Eigen::Matrix3Xd& half_step_velocity,
+                       double bed_height, double time, Eigen::Matrix3Xd& force, const GrainSubset& subset);
 
   /// u(z) of the current profile [m/s] (the log law from z_0 before the first step).
   [[nodiscard]] double wind_speed(double z) const { return profile_.wind_speed(z); }
@@ -93,6 +115,12 @@ class CoupledWind {
 
  private:
   void gather(const core::ParticleState& state, const Eigen::Matrix3Xd& v, double bed_height);
+  template <class Grains>
+  void gather_impl(const core::ParticleState& state, const Eigen::Matrix3Xd& v, double bed_height,
+                   const Grains& grains);
+  template <class Grains>
+  WindStepReport apply_impl(const core::ParticleState& state, const Eigen::Matrix3Xd& half_step_velocity,
+                            double bed_height, double time, Eigen::Matrix3Xd& force, const Grains& grains);
   [[nodiscard]] const DragFactors& grain_factors(const core::ParticleState& state, Eigen::Index i);
   [[nodiscard]] double log_top_of(std::size_t cell);
   [[nodiscard]] double sweep(double bed_particle_stress, std::vector<double>& speed) const;
@@ -140,10 +168,11 @@ class CoupledWind {
   std::vector<double> group_log_top_;
   std::vector<Eigen::Index> below_;  // AllGrains: grains at or below h + z_0 (still air)
   std::vector<double> speed_, best_speed_, group_tau_scratch_;
-  // Caches of gather(): drag factors per grain index (with the radius they were made for)
-  // and ln((z_0 + (cell+1) dz)/z_0) per cell: constants of the run, not state.
-  std::vector<double> factor_radius_;
-  std::vector<DragFactors> grain_factors_;
+  // Caches of gather(): drag factors per grain index (its own, or a slab wind's shared one,
+  // chosen at each gather) and ln((z_0 + (cell+1) dz)/z_0) per cell: constants of the run,
+  // not state.
+  GrainDragCache own_cache_;
+  GrainDragCache* cache_ = &own_cache_;
   std::vector<double> log_top_;
 };
 

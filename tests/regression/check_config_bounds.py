@@ -126,6 +126,14 @@ KEYS = [
     Key("measurement.height_offsets_diameters", 0, 1e6, "list", "each also at most the profile top",
         hi_with=["measurement.profile_top_diameters=1e6"]),
     Key("measurement.speed_thresholds", 1e-6, 100, "list", "a speed above zero"),
+    # Saturation in space (model.md §11): at the upper bounds the box is as long, so that the
+    # slab length divides it and the stretch lies inside it on slab boundaries.
+    Key("space.slab_length_diameters", 0, 1e5, why="0: one slab; a slab length must divide the box",
+        hi_with=CUSTOM + ["geometry.length_x_diameters=1e5"]),
+    Key("space.shear_velocity_2", 0.01, 5, why="as wind.shear_velocity"),
+    Key("space.stretch_begin_diameters", 0, 1e5, why="inside the box, not above the stretch's end",
+        hi_with=CUSTOM + ["geometry.length_x_diameters=1e5", "space.stretch_end_diameters=1e5"]),
+    Key("space.stretch_end_diameters", 0, 1e5, why="inside the box", hi_with=CUSTOM + ["geometry.length_x_diameters=1e5"]),
 ]
 
 # Integer keys held in an int: 2^32 + v would become v if the value were cast before it is checked.

@@ -134,6 +134,11 @@ profile_top_diameters = 150.0
 wind_probe_diameters = [2.0, 8.0]
 height_offsets_diameters = [0.0, 1.0, 3.0]
 speed_thresholds = [0.2]
+[space]
+slab_length_diameters = 40.0
+shear_velocity_2 = 1.5
+stretch_begin_diameters = 40.0
+stretch_end_diameters = 40.0
 )";
 
 // "section.key" -> "value" of every assignment line of a TOML text written by to_toml.
@@ -212,6 +217,12 @@ TEST(ConfigFile, EveryKeySetToANonDefaultValueIsReadBack) {
   EXPECT_EQ(c.time.snapshot_interval, 0.1);
   EXPECT_EQ(c.time.checkpoint_interval, 0.2);
   EXPECT_EQ(c.time.bed_height_interval, 0.002);
+  // One slab of the whole 40 d box and an empty stretch: the geometric h above has no
+  // per-slab form, so several slabs would be refused with it.
+  EXPECT_EQ(c.space.slab_length_diameters, 40.0);
+  EXPECT_EQ(c.space.shear_velocity_2, 1.5);
+  EXPECT_EQ(c.space.stretch_begin_diameters, 40.0);
+  EXPECT_EQ(c.space.stretch_end_diameters, 40.0);
   EXPECT_EQ(c.bed_height.definition, wind::BedHeightDefinition::Geometric);
   EXPECT_EQ(c.measurement.fast_grain_threshold, 0.2);
   EXPECT_EQ(c.measurement.profile_bin_diameters, 0.25);

@@ -59,6 +59,15 @@ std::vector<OptionCase> option_table() {
       {"BottomLayerFixed", [](SimulationConfig& c) { c.run.bottom_layer = sim::BottomLayer::Fixed; }},
       // Every sample: one snapshot is taken at the interruption's step itself, in the checkpoint.
       {"SnapshotInterval", [](SimulationConfig& c) { c.time.snapshot_interval = 0.005; }},
+      // Saturation in space (model.md §11): two slabs, u*_2 over the second; every slab's wind
+      // memory and h are in the checkpoint.
+      {"TwoSlabsWithAStep",
+       [](SimulationConfig& c) {
+         c.space.slab_length_diameters = 4.0;
+         c.space.shear_velocity_2 = 1.0;
+         c.space.stretch_begin_diameters = 4.0;
+         c.space.stretch_end_diameters = 8.0;
+       }},
   };
 }
 
