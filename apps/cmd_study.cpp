@@ -10,6 +10,7 @@
 
 #include "app_support.hpp"
 #include "command_registry.hpp"
+#include "jobs_outcome.hpp"
 #include "ensemble/parallel_session.hpp"
 #include "ensemble/rank_threads.hpp"
 #include "study/study_analysis.hpp"
@@ -87,15 +88,7 @@ void study_command(const StudyArgs& args) {
       progress.finish(fmt::format("{}: {} samples run, {} found finished", v, run, found));
     };
     const auto r = study::run_study(spec, folder, options, comm);
-    if (!r.errors.empty()) {
-      std::string msg = fmt::format("{} sample(s) failed:", r.errors.size());
-      for (const auto& e : r.errors) msg += "\n  - " + e;
-      throw ensemble::CollectiveError(msg);
-    }
-    if (r.interrupted) {
-      if (comm.rank() == 0) fmt::print(stderr, "study: interrupted: finished samples are kept; run the same command again to continue\n");
-      throw CLI::RuntimeError(130);
-    }
+    app::throw_unless_finished("study", r.errors, r.interrupted, comm);
     if (r.finished_variations.size() < spec.variations.size()) {
       if (comm.rank() == 0)
         fmt::print("study: {} of {} variations finished ({}); the analysis runs once all are\n",

@@ -36,6 +36,8 @@ struct Fitted {
   double length = nan;  // L_s, NaN unless converged with L_s > 0
 };
 
+// A saturation length beyond the stretch is not measured by it: the flux would still be far
+// from Q_s at its end, and L_s trades against Q_s. Such fits count as failures.
 Fitted fit_mean(std::span<const double> distance, std::span<const double> flux, const SpatialFitOptions& options) {
   const double ell = options.slab_length;
   FitModel model;
@@ -58,8 +60,8 @@ Fitted fit_mean(std::span<const double> distance, std::span<const double> flux, 
   const std::vector<double> initial{qs, q0, l0};
   Fitted out;
   out.fit = fit_curve(model, distance, flux, {}, initial, options.fit);
-  if (out.fit.ok() && out.fit.estimates[2] > 0.0 && std::isfinite(out.fit.estimates[2]))
-    out.length = out.fit.estimates[2];
+  const double stretch = distance.back() + 0.5 * ell;
+  if (out.fit.ok() && out.fit.estimates[2] > 0.0 && out.fit.estimates[2] <= stretch) out.length = out.fit.estimates[2];
   return out;
 }
 }  // namespace
@@ -124,6 +126,7 @@ SpatialFit fit_spatial_relaxation(std::span<const double> distance, std::span<co
                                   const SpatialFitOptions& options) {
   SpatialFit out;
   out.saturated_flux = out.step_flux = out.saturation_length = Estimate{nan, nan, nan, nan};
+  out.bootstrap_length.lower = out.bootstrap_length.median = out.bootstrap_length.upper = nan;
   if (distance.size() < 4 || per_sample.size() < 2) {
     out.message = fmt::format("needs at least 4 slabs and 2 samples (has {} and {})", distance.size(), per_sample.size());
     return out;
@@ -156,8 +159,10 @@ SpatialFit fit_spatial_relaxation(std::span<const double> distance, std::span<co
   out.fit = mean_fit.fit;
   if (!std::isfinite(mean_fit.length)) {
     out.status = SpatialFitStatus::fit_failed;
-    out.message = fmt::format("the fit to the sample mean ended with {} ({})", to_string(out.fit.status),
-                              out.fit.message);
+    out.message = out.fit.ok() ? fmt::format("the fit to the sample mean gives L_s = {:.3g} m, not in (0, {:.3g}] m "
+                                             "(the stretch)", out.fit.estimates[2], distance.back() + 0.5 * options.slab_length)
+                               : fmt::format("the fit to the sample mean ended with {} ({})", to_string(out.fit.status),
+                                             out.fit.message);
     return out;
   }
   out.saturated_flux = parameter_estimate(out.fit, 0);
@@ -165,6 +170,13 @@ SpatialFit fit_spatial_relaxation(std::span<const double> distance, std::span<co
   out.saturation_length = parameter_estimate(out.fit, 2);
   for (std::size_t r = 0; r < replicates; ++r) lengths[r] = fit_mean(distance, means[r], options).length;
   out.bootstrap_length = percentile_interval(lengths, options.bootstrap);
+  if (!out.bootstrap_length.ok()) {
+    out.status = SpatialFitStatus::fit_failed;
+    out.message = fmt::format("L_s = {:.3g} m from the sample mean, but only {} of {} resampled means give an L_s "
+                              "within the stretch: no interval", mean_fit.length, out.bootstrap_length.successful,
+                              out.bootstrap_length.replicates);
+    return out;
+  }
   out.status = SpatialFitStatus::adapting;
   return out;
 }

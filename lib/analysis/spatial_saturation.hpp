@@ -55,7 +55,9 @@ struct SpatialFitOptions {
 enum class SpatialFitStatus {
   adapting,       ///< the flux changes along the stretch; L_s fitted (with intervals)
   no_adaptation,  ///< the change along the stretch is within its bootstrap interval of zero
-  fit_failed,     ///< the flux changes but the fit did not converge to L_s > 0
+  /// the flux changes but the fit did not converge to L_s in (0, stretch], or too few
+  /// resampled means did (BootstrapOptions::min_success_fraction)
+  fit_failed,
   invalid_input,  ///< sizes, fewer than 4 slabs or 2 samples
 };
 [[nodiscard]] const char* to_string(SpatialFitStatus s);

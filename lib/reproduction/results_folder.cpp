@@ -42,6 +42,11 @@ std::optional<MovedAside> check_results_folder(const std::filesystem::path& fold
     if (!force) throw;
     found = e.what();  // an unreadable fits.json does not belong either
   }
+  return check_results_folder(folder, std::move(found), file_conflicts, force);
+}
+
+std::optional<MovedAside> check_results_folder(const std::filesystem::path& folder, std::string found,
+                                               const std::vector<std::string>& file_conflicts, bool force) {
   if (!file_conflicts.empty()) {
     found += fmt::format("{}{} file(s) made with another configuration than this run's:", found.empty() ? "" : "; ",
                          file_conflicts.size());

@@ -30,4 +30,10 @@ struct MovedAside {
 std::optional<MovedAside> check_results_folder(const std::filesystem::path& folder, const sim::ResultsIdentity& wanted,
                                                const std::vector<std::string>& file_conflicts, bool force);
 
+/// As above for a folder whose identity is recorded elsewhere than in fits.json (e.g.
+/// `saltation space`'s space-record.json): `identity_conflict` is what sim::results_conflict
+/// found ("" when nothing, or nothing recorded yet).
+std::optional<MovedAside> check_results_folder(const std::filesystem::path& folder, std::string identity_conflict,
+                                               const std::vector<std::string>& file_conflicts, bool force);
+
 }  // namespace saltation::reproduction

@@ -260,6 +260,17 @@ PreparedBed load_bed(const std::filesystem::path& path) {
   return bed;
 }
 
+void prepare_bed_file(const std::filesystem::path& path, const SimulationConfig& config, Provenance provenance,
+                      const SettleProgress& progress) {
+  if (std::filesystem::exists(path)) return;
+  if (!path.parent_path().empty()) std::filesystem::create_directories(path.parent_path());
+  const PreparedBed bed = prepare_bed(config, progress);
+  provenance.end_time = utc_now();
+  const auto partial = path.string() + ".partial-write";
+  save_bed(partial, bed, provenance);
+  std::filesystem::rename(partial, path);
+}
+
 core::ParticleState load_final_state(const std::filesystem::path& path) {
   const io::H5File f = io::H5File::open_read(path);
   require_kind(f, path, kRunKind);

@@ -50,6 +50,12 @@ void save_bed(const std::filesystem::path& path, const PreparedBed& bed, const P
 /// Throws std::runtime_error naming the file and what is missing or malformed.
 [[nodiscard]] PreparedBed load_bed(const std::filesystem::path& path);
 
+/// Prepares the bed of `config` into `path` unless that file exists (a folder's bed, made
+/// once): written to "<path>.partial-write" and renamed, `provenance` ended now. Creates the
+/// folder.
+void prepare_bed_file(const std::filesystem::path& path, const SimulationConfig& config, Provenance provenance,
+                      const SettleProgress& progress = {});
+
 /// A checkpoint: everything a resumed run needs to continue bit-identically.
 struct Checkpoint {
   core::ParticleState state;

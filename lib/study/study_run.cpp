@@ -19,17 +19,10 @@ namespace saltation::study {
 namespace {
 
 void prepare_bed_once(const Variation& var, const std::filesystem::path& folder, const StudyRunOptions& options) {
-  const auto bed_file = folder / "bed.h5";
-  if (std::filesystem::exists(bed_file)) return;  // its configuration is checked by the record
-  std::filesystem::create_directories(folder);
-  sim::Provenance prov = options.provenance_of(var.bed_config);
-  const auto bed = sim::prepare_bed(var.bed_config, [&](double t, double ke) {
+  // An existing bed's configuration is checked by the record.
+  sim::prepare_bed_file(folder / "bed.h5", var.bed_config, options.provenance_of(var.bed_config), [&](double t, double ke) {
     if (options.bed_progress) options.bed_progress(var.name, t, ke);
   });
-  prov.end_time = sim::utc_now();
-  const auto partial = folder / "bed.h5.partial-write";
-  sim::save_bed(partial, bed, prov);
-  std::filesystem::rename(partial, bed_file);
 }
 
 // A point is finished when its ensemble files are there (they are written only once every

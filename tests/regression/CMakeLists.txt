@@ -128,3 +128,10 @@ set_tests_properties(integration.paraview PROPERTIES LABELS "integration;slow" T
 add_test(NAME integration.study
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_study.sh $<TARGET_FILE:saltation> ${CMAKE_BINARY_DIR}/study-check)
 set_tests_properties(integration.study PROPERTIES LABELS integration TIMEOUT 600)
+
+# `saltation space` end to end (issue 30): a 400 d box of 16 slabs with a step in the wind,
+# interrupted by SIGINT at a fixed step and resumed to the same bytes, the records and
+# refusals (about 40 s).
+add_test(NAME integration.space
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_space.sh $<TARGET_FILE:saltation> ${CMAKE_BINARY_DIR}/space-check)
+set_tests_properties(integration.space PROPERTIES LABELS integration TIMEOUT 600)

@@ -1,0 +1,135 @@
+// `saltation space`: saturation in space (issue 30, model.md §11). A long periodic box with a
+// step in the wind, per pair of shear velocities, a number of samples, into one results folder
+// with the provenance, resume and refusal rules of `reproduce`; the spatial fits of L_s behind
+// both steps (docs/space-saturation.md). This file parses flags, calls lib/space and prints.
+#include <fmt/core.h>
+
+#include <nlohmann/json.hpp>
+
+#include "app_support.hpp"
+#include "command_registry.hpp"
+#include "jobs_outcome.hpp"
+#include "config_file.hpp"
+#include "ensemble/parallel_session.hpp"
+#include "ensemble/rank_threads.hpp"
+#include "space/space_run.hpp"
+
+namespace {
+using namespace saltation;
+
+struct SpaceArgs {
+  std::string out;
+  std::string config;
+  std::vector<std::string> overrides;
+  std::vector<std::string> steps;  // "U1:U2"
+  std::vector<std::string> only;
+  space::SpaceSpec spec;
+  int threads = 0;
+  bool force = false;
+  bool no_plots = false;
+  bool json = false;
+  app::TestSignal test_signal;
+};
+
+space::WindStep parse_step(const std::string& text) {
+  const auto colon = text.find(':');
+  try {
+    if (colon != std::string::npos) {
+      std::size_t used1 = 0, used2 = 0;
+      const double u1 = std::stod(text.substr(0, colon), &used1);
+      const double u2 = std::stod(text.substr(colon + 1), &used2);
+      if (used1 == colon && used2 == text.size() - colon - 1) return {u1, u2};
+    }
+  } catch (const std::exception&) {
+  }
+  throw std::invalid_argument(fmt::format("--step {}: expected U1:U2 in m/s, e.g. --step 1.0:1.2", text));
+}
+
+void print_summary(const nlohmann::json& a) {
+  for (const auto& p : a["points"]) {
+    fmt::print("{} (u*_1 = {} m/s, u*_2 = {} m/s, {} samples; largest bed change {:.2f} d)\n",
+               p["label"].get<std::string>(), p["shear_velocity_1"].get<double>(), p["shear_velocity_2"].get<double>(),
+               p["samples"].get<std::size_t>(), p["largest_bed_change_diameters"].get<double>());
+    for (const auto& f : p["fits"]) {
+      const auto& ls = f["saturation_length"];
+      const auto mm = [](const nlohmann::json& v) { return v.is_null() ? std::string("-") : fmt::format("{:.1f}", 1e3 * v.get<double>()); };
+      fmt::print("  step {} {} -> {} m/s: {}; L_s = {} mm (fit [{}, {}], bootstrap [{}, {}])\n",
+                 f["step"].get<std::string>(), f["from_shear_velocity"].get<double>(),
+                 f["to_shear_velocity"].get<double>(), f["status"].get<std::string>(), mm(ls["value"]),
+                 mm(ls["fit_ci_lower"]), mm(ls["fit_ci_upper"]), mm(ls["bootstrap_lower"]), mm(ls["bootstrap_upper"]));
+    }
+  }
+}
+
+void space_command(SpaceArgs& args) {
+  args.spec.steps.clear();  // the flags give every pair
+  for (const auto& s : args.steps) args.spec.steps.push_back(parse_step(s));
+  const sim::SimulationConfig base = app::config_from(args.config, args.overrides);
+  ensemble::Communicator& comm = ensemble::world();
+  const int threads = args.threads > 0 || comm.size() == 1 ? app::worker_threads(args.threads)
+                                                            : ensemble::default_rank_threads(comm);
+  app::ProgressPrinter progress("space");
+  space::SpaceRunOptions options;
+  options.threads = threads;
+  options.force = args.force;
+  options.only = args.only;
+  options.stop_requested = &app::install_stop_handlers();
+  if (args.test_signal.at.signal != 0) {
+    options.signal_job = args.test_signal.job;
+    options.signal_at = args.test_signal.at;
+  }
+  options.provenance_of = [](const sim::SimulationConfig& c) { return app::make_provenance(c); };
+  options.bed_progress = [&](double t, double ke) {
+    progress.update(0.0, fmt::format("bed, t = {:.3f} s, KE/(N m g d) = {:.2e}", t, ke));
+  };
+  options.jobs_progress = [&](const ensemble::JobsProgress& p) {
+    progress.update(p.fraction, fmt::format("{}/{} samples done, {:.0f} steps/s", p.finished, p.total, p.steps_per_second));
+  };
+  const std::filesystem::path folder(args.out);
+  const auto r = space::run_space(args.spec, base, folder, options, comm);
+  if (comm.rank() == 0 && r.moved_aside)
+    fmt::print(stderr, "space: moved {} aside to {}: {}\n", folder.string(), r.moved_aside->to.string(), r.moved_aside->reason);
+  app::throw_unless_finished("space", r.errors, r.interrupted, comm);
+  if (comm.rank() != 0) return;
+  progress.finish(fmt::format("{} samples run, {} found finished", r.completed, r.skipped));
+  if (r.analysis.is_null()) {
+    fmt::print("space: not every step is finished yet (--only); the analysis runs once all are\n");
+    return;
+  }
+  if (!args.no_plots) app::run_plot_script("plot_space.py", folder);
+  if (args.json)
+    fmt::print("{}\n", r.analysis.dump(2));
+  else
+    print_summary(r.analysis);
+}
+
+void register_space(CLI::App& parent) {
+  auto* cmd = parent.add_subcommand("space", "Saturation in space: a long box with a step in the wind, the spatial L_s "
+                                             "behind each step (docs/space-saturation.md)");
+  auto args = std::make_shared<SpaceArgs>();
+  cmd->add_option("-o,--out", args->out, "Results folder")->required();
+  cmd->add_option("--config", args->config, "Base configuration (TOML); default: the paper's values");
+  cmd->add_option("--set", args->overrides, "Override a key of the base configuration");
+  cmd->add_option("--box-length", args->spec.box_length_diameters, "Box length L [d]")->capture_default_str();
+  cmd->add_option("--slab-length", args->spec.slab_length_diameters, "Slab length [d]; must divide L/2")
+      ->capture_default_str();
+  cmd->add_option("--step", args->steps, "u*_1:u*_2 [m/s], u*_1 on [0, L/2), u*_2 on [L/2, L); repeat for more pairs")
+      ->required();
+  cmd->add_option("--samples", args->spec.samples, "Samples per pair")->capture_default_str();
+  cmd->add_option("--end-time", args->spec.end_time, "Simulated time per sample [s]")->capture_default_str();
+  cmd->add_option("--window-begin", args->spec.window_begin, "Start of the quasi-steady window [s]; it ends at --end-time")
+      ->capture_default_str();
+  cmd->add_option("--selection", args->spec.selection,
+                  "Count the flux above each slab's h (default) or by a counting suffix, e.g. above_2d");
+  cmd->add_option("--replicates", args->spec.replicates, "Bootstrap replicates of every interval")->capture_default_str();
+  cmd->add_option("--only", args->only, "Run only these pairs now (labels step_U1_U2); the analysis waits for all")
+      ->delimiter(',');
+  cmd->add_option("--threads", args->threads, "Worker threads (per rank under mpirun); results do not depend on it");
+  cmd->add_flag("--force", args->force, "Move a folder of another configuration aside instead of refusing");
+  cmd->add_flag("--no-plots", args->no_plots, "Do not draw the figures");
+  cmd->add_flag("--json", args->json, "Print space.json instead of the summary");
+  app::add_test_signal_option(*cmd, args->test_signal, true);
+  cmd->callback([args] { space_command(*args); });
+}
+const saltation::app::CommandRegistration reg{"space", register_space};
+}  // namespace

@@ -1,0 +1,177 @@
+#include "space/space_analysis.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+
+#include "io/h5_file.hpp"
+
+namespace saltation::space {
+
+namespace {
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+std::vector<std::vector<double>> rows_of(const io::H5File& f, const std::filesystem::path& file, const std::string& name) {
+  const std::string path = "/slabs/" + name;
+  if (!f.exists(path))
+    throw std::runtime_error(fmt::format("{}: no {} (a run with one slab, or another counting selection)", file.string(), path));
+  const Eigen::MatrixXd m = f.read_matrix(path);
+  std::vector<std::vector<double>> rows(static_cast<std::size_t>(m.rows()));
+  for (Eigen::Index r = 0; r < m.rows(); ++r) rows[static_cast<std::size_t>(r)].assign(m.row(r).begin(), m.row(r).end());
+  return rows;
+}
+
+// The row nearest to time t.
+std::size_t nearest(const std::vector<double>& times, double t) {
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < times.size(); ++k)
+    if (std::abs(times[k] - t) < std::abs(times[best] - t)) best = k;
+  return best;
+}
+
+nlohmann::json estimate_json(const analysis::Estimate& e) {
+  const auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+  return {{"value", num(e.value)}, {"fit_ci_lower", num(e.lower)}, {"fit_ci_upper", num(e.upper)}};
+}
+
+nlohmann::json fit_json(const analysis::SpatialFit& f, const char* which, double from, double to, double position) {
+  const auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+  nlohmann::json j{{"step", which},
+                   {"from_shear_velocity", from},
+                   {"to_shear_velocity", to},
+                   {"position", position},
+                   {"status", analysis::to_string(f.status)},
+                   {"message", f.message},
+                   {"saturated_flux", estimate_json(f.saturated_flux)},
+                   {"step_flux", estimate_json(f.step_flux)},
+                   {"saturation_length", estimate_json(f.saturation_length)},
+                   {"change", {{"bootstrap_lower", num(f.change.lower)}, {"bootstrap_upper", num(f.change.upper)}}},
+                   {"distance", f.distance},
+                   {"flux", f.flux}};
+  j["saturation_length"]["bootstrap_lower"] = num(f.bootstrap_length.lower);
+  j["saturation_length"]["bootstrap_upper"] = num(f.bootstrap_length.upper);
+  j["saturation_length"]["bootstrap_median"] = num(f.bootstrap_length.median);
+  return j;
+}
+
+// The fit behind the step at `position` over the `stretch` downstream of it.
+analysis::SpatialFit fit_behind(const StepSlabs& s, double box_length, double position, double stretch,
+                                const analysis::SpatialFitOptions& options) {
+  const analysis::DownstreamSlabs d = analysis::downstream_of(s.x, box_length, position, stretch);
+  std::vector<std::vector<double>> per_sample;
+  for (const auto& q : s.flux) {
+    std::vector<double> picked;
+    for (const std::size_t j : d.slabs) picked.push_back(q[j]);
+    per_sample.push_back(std::move(picked));
+  }
+  return analysis::fit_spatial_relaxation(d.distance, per_sample, options);
+}
+}  // namespace
+
+SlabRecord read_slab_record(const std::filesystem::path& file, const std::string& selection) {
+  const auto f = io::H5File::open_read(file);
+  if (!f.exists("/slabs")) throw std::runtime_error(fmt::format("{}: no /slabs (a run with one slab)", file.string()));
+  SlabRecord r;
+  r.x = f.read_vector("/slabs/x");
+  r.slab_length = f.attribute_double("/slabs", "slab_length");
+  r.times = f.read_vector("/slabs/time");
+  const std::string suffix = selection.empty() ? "" : "_" + selection;
+  r.flux = rows_of(f, file, "Q" + suffix);
+  r.mass = rows_of(f, file, "M" + suffix);
+  r.bed_height = rows_of(f, file, "bed_height");
+  return r;
+}
+
+StepSlabs step_slabs(const std::vector<SlabRecord>& samples, double begin, double end) {
+  if (samples.empty()) throw std::invalid_argument("step_slabs: no samples");
+  StepSlabs s;
+  s.x = samples.front().x;
+  std::vector<std::vector<double>> mass, height;
+  for (const auto& r : samples) {
+    if (r.x != s.x) throw std::invalid_argument("step_slabs: samples with different slabs");
+    s.flux.push_back(analysis::window_mean(r.times, r.flux, begin, end));
+    mass.push_back(analysis::window_mean(r.times, r.mass, begin, end));
+    height.push_back(analysis::window_mean(r.times, r.bed_height, begin, end));
+    const auto& h0 = r.bed_height[nearest(r.times, begin)];
+    const auto& h1 = r.bed_height[nearest(r.times, end)];
+    for (std::size_t j = 0; j < h0.size(); ++j) s.largest_bed_change = std::max(s.largest_bed_change, std::abs(h1[j] - h0[j]));
+  }
+  s.mean_flux = analysis::sample_mean(s.flux);
+  s.mean_mass = analysis::sample_mean(mass);
+  s.mean_bed_height = analysis::sample_mean(height);
+  for (std::size_t j = 0; j < s.mean_flux.size(); ++j)
+    s.mean_velocity.push_back(s.mean_mass[j] > 0.0 ? s.mean_flux[j] / s.mean_mass[j] : nan);
+  return s;
+}
+
+nlohmann::json analyse_space(const SpaceSpec& spec, const ensemble::SweepPlan& plan, std::uint64_t seed) {
+  nlohmann::json points = nlohmann::json::array(), unfinished = nlohmann::json::array();
+  for (std::size_t i = 0; i < plan.points.size(); ++i) {
+    const auto& point = plan.points[i];
+    const auto files = ensemble::sample_files(plan, point);
+    if (!std::all_of(files.begin(), files.end(), [](const auto& f) { return std::filesystem::exists(f); })) {
+      unfinished.push_back(point.label);
+      continue;
+    }
+    std::vector<SlabRecord> records;
+    for (const auto& f : files) records.push_back(read_slab_record(f, spec.selection));
+    const StepSlabs s = step_slabs(records, spec.window_begin, spec.end_time);
+    const double d = point.config.grains.sizes.mean_diameter;
+    const double box = spec.box_length_diameters * d, half = 0.5 * box;
+    analysis::SpatialFitOptions options;
+    options.slab_length = records.front().slab_length;
+    options.bootstrap.replicates = spec.replicates;
+    options.bootstrap.seed = seed;
+    const WindStep& w = spec.steps[i];
+    const auto up_or_down = [](double from, double to) { return to > from ? "up" : to < from ? "down" : "none"; };
+    nlohmann::json fits = nlohmann::json::array();
+    fits.push_back(fit_json(fit_behind(s, box, half, half, options), up_or_down(w.shear_velocity_1, w.shear_velocity_2),
+                            w.shear_velocity_1, w.shear_velocity_2, half));
+    fits.push_back(fit_json(fit_behind(s, box, 0.0, half, options), up_or_down(w.shear_velocity_2, w.shear_velocity_1),
+                            w.shear_velocity_2, w.shear_velocity_1, 0.0));
+    points.push_back({{"label", point.label},
+                      {"shear_velocity_1", w.shear_velocity_1},
+                      {"shear_velocity_2", w.shear_velocity_2},
+                      {"samples", records.size()},
+                      {"x", s.x},
+                      {"flux", s.mean_flux},
+                      {"mass", s.mean_mass},
+                      {"velocity", s.mean_velocity},
+                      {"bed_height", s.mean_bed_height},
+                      {"largest_bed_change", s.largest_bed_change},
+                      {"largest_bed_change_diameters", s.largest_bed_change / d},
+                      {"fits", fits}});
+  }
+  return {{"format_version", 1},
+          {"selection", spec.selection.empty() ? "above each slab's h" : spec.selection},
+          {"window", {spec.window_begin, spec.end_time}},
+          {"box_length_diameters", spec.box_length_diameters},
+          {"slab_length_diameters", spec.slab_length_diameters},
+          {"replicates", spec.replicates},
+          {"points", points},
+          {"unfinished", unfinished}};
+}
+
+void write_space_csv(const std::filesystem::path& file, const nlohmann::json& a) {
+  std::ofstream out(file);
+  out << "label,step,from_shear_velocity,to_shear_velocity,status,saturation_length,fit_ci_lower,fit_ci_upper,"
+         "bootstrap_lower,bootstrap_upper,saturated_flux,step_flux,largest_bed_change_diameters\n";
+  const auto text = [](const nlohmann::json& v) { return v.is_null() ? std::string() : fmt::format("{}", v.get<double>()); };
+  for (const auto& p : a["points"])
+    for (const auto& f : p["fits"]) {
+      const auto& ls = f["saturation_length"];
+      out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", p["label"].get<std::string>(),
+                         f["step"].get<std::string>(), f["from_shear_velocity"].get<double>(),
+                         f["to_shear_velocity"].get<double>(), f["status"].get<std::string>(), text(ls["value"]),
+                         text(ls["fit_ci_lower"]), text(ls["fit_ci_upper"]), text(ls["bootstrap_lower"]),
+                         text(ls["bootstrap_upper"]), text(f["saturated_flux"]["value"]),
+                         text(f["step_flux"]["value"]), p["largest_bed_change_diameters"].get<double>());
+    }
+  if (!out) throw std::runtime_error(fmt::format("{}: could not write", file.string()));
+}
+
+}  // namespace saltation::space

@@ -1,0 +1,45 @@
+#pragma once
+// The analysis of a `saltation space` folder (model.md §11): per step, each sample's slabs
+// averaged over the quasi-steady window, their means over samples, the largest change of a
+// slab's bed height within the window, and the spatial fits behind the step at L/2 (u*_1 ->
+// u*_2) and behind the one at x = 0 (u*_2 -> u*_1), each with its bootstrap over samples
+// (analysis/spatial_saturation.hpp).
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "analysis/spatial_saturation.hpp"
+#include "space/space_spec.hpp"
+
+namespace saltation::space {
+
+/// What one sample's run file holds under /slabs, for one selection.
+struct SlabRecord {
+  std::vector<double> x;        ///< slab centres [m]
+  double slab_length = 0.0;     ///< [m]
+  std::vector<double> times;    ///< [s]
+  std::vector<std::vector<double>> flux, mass, bed_height;  ///< [time][slab]
+};
+
+/// Reads `selection`'s Q and M ("" = above each slab's h) and h; throws std::runtime_error
+/// naming the file and the missing dataset.
+[[nodiscard]] SlabRecord read_slab_record(const std::filesystem::path& run_file, const std::string& selection);
+
+/// Per-slab sums of one step's samples over the window.
+struct StepSlabs {
+  std::vector<double> x;                      ///< [m]
+  std::vector<std::vector<double>> flux;      ///< per sample, per slab: window means [kg/(m s)]
+  std::vector<double> mean_flux, mean_mass, mean_velocity, mean_bed_height;  ///< over samples
+  double largest_bed_change = 0.0;  ///< max over slabs and samples of |h(window end) − h(window begin)| [m]
+};
+[[nodiscard]] StepSlabs step_slabs(const std::vector<SlabRecord>& samples, double window_begin, double window_end);
+
+/// The analysis of every step of `plan` whose sample files all exist (others are listed as
+/// unfinished): the JSON written as space.json (docs/space-saturation.md).
+[[nodiscard]] nlohmann::json analyse_space(const SpaceSpec& spec, const ensemble::SweepPlan& plan, std::uint64_t seed);
+
+/// One row per step and fit, the headline numbers of space.json.
+void write_space_csv(const std::filesystem::path& file, const nlohmann::json& analysis);
+
+}  // namespace saltation::space

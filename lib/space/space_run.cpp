@@ -1,0 +1,127 @@
+#include "space/space_run.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <fstream>
+#include <stdexcept>
+
+#include "ensemble/ranked_jobs.hpp"
+#include "ensemble/reduction.hpp"
+#include "ensemble/sweep.hpp"
+#include "sim/bed_preparation.hpp"
+#include "sim/run_files.hpp"
+#include "space/space_analysis.hpp"
+#include "study/study_record.hpp"
+
+namespace saltation::space {
+
+namespace {
+
+nlohmann::json read_json(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) throw std::runtime_error(fmt::format("{}: not valid JSON; move it away or give --force", file.string()));
+  return j;
+}
+
+// Rank 0, before anything is written: the record and every reusable file must be this
+// configuration's; then the record is (re)written.
+std::optional<reproduction::MovedAside> claim_folder(const SpaceSpec& spec, const sim::SimulationConfig& base,
+                                                     const ensemble::SweepPlan& plan, const std::filesystem::path& folder,
+                                                     const SpaceRunOptions& options) {
+  const std::string bed_toml = options.provenance_of(bed_config(spec, base)).config_toml;
+  const sim::ResultsIdentity wanted =
+      space_identity(spec, base, options.provenance_of(plan.points.front().config).config_toml);
+  std::string conflict;
+  try {
+    if (std::filesystem::exists(record_file(folder)))
+      conflict = sim::results_conflict(identity_in(read_json(record_file(folder)), record_file(folder)), wanted);
+  } catch (const std::runtime_error& e) {
+    if (!options.force) throw;
+    conflict = e.what();
+  }
+  std::vector<std::string> files = ensemble::sweep_conflicts(plan, options.provenance_of);
+  if (std::filesystem::exists(folder / "bed.h5"))
+    if (auto c = sim::file_config_conflict(folder / "bed.h5", bed_toml); !c.empty()) files.insert(files.begin(), c);
+  auto moved = reproduction::check_results_folder(folder, conflict, files, options.force);
+  std::filesystem::create_directories(folder);
+  study::write_text_atomically(record_file(folder), space_record(spec, wanted).dump(2) + "\n");
+  return moved;
+}
+
+void prepare_bed_once(const SpaceSpec& spec, const sim::SimulationConfig& base, const std::filesystem::path& folder,
+                      const SpaceRunOptions& options) {
+  // An existing bed's configuration was checked by claim_folder.
+  const sim::SimulationConfig c = bed_config(spec, base);
+  sim::prepare_bed_file(folder / "bed.h5", c, options.provenance_of(c), [&](double t, double ke) {
+    if (options.bed_progress) options.bed_progress(t, ke);
+  });
+}
+
+bool point_finished(const ensemble::SweepPlan& plan, const ensemble::SweepPoint& p) {
+  const auto e = ensemble::ensemble_file(plan, p);
+  return std::filesystem::exists(e) && std::filesystem::exists(ensemble::samples_file(e));
+}
+
+}  // namespace
+
+SpaceRunResult run_space(const SpaceSpec& spec, const sim::SimulationConfig& base, const std::filesystem::path& folder,
+                         const SpaceRunOptions& options, ensemble::Communicator& comm) {
+  if (!options.provenance_of) throw std::invalid_argument("run_space: provenance_of is required");
+  if (const auto problems = validate(spec, base); !problems.empty()) {
+    std::string all = fmt::format("invalid space experiment ({} problem{}):", problems.size(), problems.size() == 1 ? "" : "s");
+    for (const auto& p : problems) all += "\n  - " + p;
+    throw std::invalid_argument(all);
+  }
+  for (const auto& label : options.only)
+    if (std::none_of(spec.steps.begin(), spec.steps.end(), [&](const WindStep& w) { return step_label(w) == label; }))
+      throw std::invalid_argument(fmt::format("--only {}: not one of the --step pairs", label));
+  const ensemble::SweepPlan plan = space_plan(spec, base, folder);
+  SpaceRunResult result;
+  // Rank 0 checks the folder and decides what is finished, so that all ranks see one file system.
+  std::string finished(plan.points.size(), '0');
+  if (comm.rank() == 0) {
+    result.moved_aside = claim_folder(spec, base, plan, folder, options);
+    for (std::size_t i = 0; i < plan.points.size(); ++i) finished[i] = point_finished(plan, plan.points[i]) ? '1' : '0';
+  }
+  finished = comm.broadcast(finished);
+  ensemble::SweepPlan todo = plan;
+  todo.points.clear();
+  for (std::size_t i = 0; i < plan.points.size(); ++i) {
+    const bool wanted = options.only.empty() ||
+                        std::find(options.only.begin(), options.only.end(), plan.points[i].label) != options.only.end();
+    if (finished[i] == '0' && wanted) todo.points.push_back(plan.points[i]);
+  }
+  result.skipped = static_cast<std::size_t>(std::count(finished.begin(), finished.end(), '1')) * plan.samples;
+  if (!todo.points.empty()) {
+    if (comm.rank() == 0) prepare_bed_once(spec, base, folder, options);
+    comm.barrier();
+    const sim::PreparedBed bed = sim::load_bed(folder / "bed.h5");
+    ensemble::JobsOptions jobs;
+    jobs.threads = options.threads;
+    jobs.stop_requested = options.stop_requested;
+    jobs.signal_job = options.signal_job;
+    jobs.signal_at = options.signal_at;
+    if (comm.rank() == 0) jobs.progress = options.jobs_progress;
+    const auto r = ensemble::run_jobs_on_ranks(ensemble::sweep_jobs(todo, options.provenance_of), bed, jobs, comm);
+    result.completed = r.completed;
+    result.skipped += r.skipped;
+    result.errors = r.errors;
+    result.interrupted = r.interrupted;
+    if (!r.errors.empty() || r.interrupted) return result;
+    if (comm.rank() == 0) (void)ensemble::reduce_sweep(todo, options.provenance_of);
+    comm.barrier();
+  }
+  if (comm.rank() == 0) {
+    const bool all = std::all_of(plan.points.begin(), plan.points.end(), [&](const auto& p) { return point_finished(plan, p); });
+    if (all) {
+      result.analysis = analyse_space(spec, plan, base.run.seed);
+      study::write_text_atomically(folder / "space.json", result.analysis.dump(2) + "\n");
+      write_space_csv(folder / "space.csv", result.analysis);
+    }
+  }
+  return result;
+}
+
+}  // namespace saltation::space

@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# `saltation space` end to end (issue 30) on a long box of the tests' small bed: 400 d x 4 d
+# (3000 bed grains, 400 d tall), 16 slabs of 25 d, u* 0.8 -> 1.2 m/s, 2 samples x 0.1 s.
+# - one run, uninterrupted, writes space.json (also printed by --json), space.csv, the three
+#   figures, sample files with /slabs of one column per slab, and provenance recording the
+#   space.* keys it ran with;
+# - a run stopped by SIGINT at a fixed step of its second sample (the hidden --test-signal),
+#   then rerun, exits 130 first, resumes from its checkpoints (resume_checks.py) and gives the
+#   same bytes outside /provenance, the same space.csv and space.json;
+# - another configuration of the folder (samples) is refused, naming it, and leaves the
+#   folder as it was; bad flags and keys the command sets itself are refused before a folder
+#   exists, naming the flag.
+#   check_space.sh <saltation binary> <scratch folder>
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+bin=$1
+dir=$2
+rm -rf "$dir" && mkdir -p "$dir"
+cd "$dir"
+# shellcheck source=small_bed_args.sh
+source "$here/small_bed_args.sh"
+# 400 d tall: a launched grain (v_z = 1 m/s) rises about 250 d, above the small bed's 200 d box.
+args=("${small[@]}" --set geometry.height_diameters=400.0 --box-length 400 --slab-length 25 --step 0.8:1.2 --end-time 0.1 --window-begin 0.05
+      --replicates 200 --threads 2)
+two=("${args[@]}" --samples 2)
+snapshot() { (cd "$1" && find . -type f -print0 | LC_ALL=C sort -z | xargs -0 sha256sum); }
+
+"$bin" space --out whole "${two[@]}" --json > whole.json 2> whole.log || { cat whole.log; exit 1; }
+for f in space.json space.csv space-record.json bed.h5 space_flux_step_0.80_1.20.png space_bed_step_0.80_1.20.pdf \
+         space_map_step_0.80_1.20.png runs/step_0.80_1.20/sample_00.h5 runs/step_0.80_1.20/sample_01.h5; do
+  [[ -s whole/$f ]] || { echo "missing or empty: whole/$f"; exit 1; }
+done
+
+# The same experiment interrupted in its second sample at t = 0.05 s, then rerun (the bed
+# copied: its preparation is the same either way and takes seconds).
+mkdir signalled && cp whole/bed.h5 signalled/
+status=0
+"$bin" space --out signalled "${two[@]}" --no-plots --test-signal INT@0.05:2 > s1.log 2>&1 || status=$?
+[[ $status -eq 130 ]] || { echo "SIGINT: exit status $status, expected 130"; cat s1.log; exit 1; }
+[[ ! -e signalled/space.json ]] || { echo "an interrupted experiment was analysed"; exit 1; }
+/usr/bin/python3 "$here/resume_checks.py" checkpoints signalled > signalled.checkpoints
+[[ $(wc -l < signalled.checkpoints) -ge 1 ]] || { echo "SIGINT left no checkpoint"; exit 1; }
+"$bin" space --out signalled "${two[@]}" --no-plots > s2.log 2>&1 || { cat s2.log; exit 1; }
+/usr/bin/python3 "$here/resume_checks.py" verify signalled signalled.checkpoints
+
+/usr/bin/python3 - whole signalled whole.json <<'PY'
+import glob, json, os, subprocess, sys, tomllib
+import h5py
+whole, other, printed = sys.argv[1:4]
+fw = sorted(os.path.relpath(p, whole) for p in glob.glob(whole + "/**/*.h5", recursive=True))
+fo = sorted(os.path.relpath(p, other) for p in glob.glob(other + "/**/*.h5", recursive=True))
+assert fw == fo, set(fw) ^ set(fo)
+assert len(fw) == 1 + 2 + 2, fw  # bed, 2 runs, the ensemble and its companion
+for f in fw:
+    r = subprocess.run(["h5diff", "--exclude-path", "/provenance", f"{whole}/{f}", f"{other}/{f}"], capture_output=True, text=True)
+    assert r.returncode == 0, f"{f} differs:\n{r.stdout[:2000]}"
+assert open(f"{whole}/space.csv").read() == open(f"{other}/space.csv").read(), "space.csv differs"
+a = json.load(open(f"{whole}/space.json"))
+assert a == json.load(open(f"{other}/space.json")), "space.json differs"
+assert json.load(open(printed)) == a, "--json does not print space.json"
+# Every sample: one column per slab, the slabs' u*, and the configuration it ran with.
+for k in (0, 1):
+    with h5py.File(f"{whole}/runs/step_0.80_1.20/sample_0{k}.h5", "r") as h:
+        s = h["slabs"]
+        assert list(s["shear_velocity"][()]) == [0.8] * 8 + [1.2] * 8, s["shear_velocity"][()]
+        assert s["Q"].shape == (len(h["timeseries/time"]), 16), s["Q"].shape
+        c = tomllib.loads(h["provenance/config"][()].decode())
+    assert c["space"] == {"slab_length_diameters": 25.0, "shear_velocity_2": 1.2, "stretch_begin_diameters": 200.0,
+                          "stretch_end_diameters": 400.0}, c["space"]
+    assert c["geometry"]["length_x_diameters"] == 400.0 and c["geometry"]["bed_grains"] == 3000, c["geometry"]
+p = a["points"][0]
+assert len(p["x"]) == 16 and len(p["fits"]) == 2, p.keys()
+assert [f["step"] for f in p["fits"]] == ["up", "down"], [f["step"] for f in p["fits"]]
+assert all(len(f["distance"]) == 8 for f in p["fits"])
+print("space: interrupted and resumed == whole; 16 slabs with their u* and keys recorded")
+PY
+
+# Refusals: nothing written, the folder as it was.
+before=$(snapshot whole)
+status=0; "$bin" space --out whole "${args[@]}" --samples 3 > r1.log 2>&1 || status=$?
+[[ $status -eq 1 ]] && grep -q "samples" r1.log || { echo "other samples: status $status"; cat r1.log; exit 1; }
+[[ "$(snapshot whole)" == "$before" ]] || { echo "a refused experiment changed the folder"; exit 1; }
+status=0; "$bin" space --out fresh "${two[@]}" --set time.end_time=0.2 > r2.log 2>&1 || status=$?
+[[ $status -eq 1 && ! -e fresh ]] && grep -q -- "--end-time" r2.log || { echo "time.end_time set: status $status"; cat r2.log; exit 1; }
+status=0; "$bin" space --out fresh "${small[@]}" --box-length 400 --slab-length 30 --step 0.8:1.2 > r3.log 2>&1 || status=$?
+[[ $status -eq 1 && ! -e fresh ]] && grep -q -- "--slab-length 30" r3.log || { echo "bad slab: status $status"; cat r3.log; exit 1; }
+echo "space: refusals name what differs and write nothing"
