@@ -16,3 +16,7 @@ target_link_libraries(saltation_kernels PRIVATE saltation::bench saltation::inte
                       benchmark::benchmark)
 target_compile_definitions(saltation_kernels PRIVATE
   SALTATION_DEFAULT_BENCH_DATA="${PROJECT_SOURCE_DIR}/../shared/bench/lammps/bench.data")
+
+# A long box tiled from a saturated state, stepped for callgrind (long_box.cpp; run by hand).
+add_executable(saltation_long_box long_box.cpp)
+target_link_libraries(saltation_long_box PRIVATE saltation::sim fmt::fmt)
