@@ -117,7 +117,7 @@ void Recorder::sample(Simulation& sim) {
   }
 }
 
-void Recorder::sample_slabs(const Simulation& sim) {
+void Recorder::sample_slabs(Simulation& sim) {
   // Per slab, the same counting definitions as the box's series, above the slab's own h:
   // M, Q, V above h (offset 0), the counting family above h + each offset and faster than
   // each threshold (model.md §8.1).

@@ -74,7 +74,7 @@ class Recorder {
   std::vector<Snapshot>& snapshots() { return snapshots_; }
 
  private:
-  void sample_slabs(const Simulation& sim);
+  void sample_slabs(Simulation& sim);
 
   SimulationConfig config_;
   std::size_t profile_bins_;

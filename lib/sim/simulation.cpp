@@ -133,9 +133,9 @@ void Simulation::step() {
   hold_fixed_grains();
   integrate::drift(state_.position, state_.velocity, dt_);
   for (Eigen::Index i = 0; i < state_.position.cols(); ++i) box_.wrap(state_.position.col(i));
-  if (slab_count() > 1) partition_.assign(state_);
   time_ += dt_;
   ++step_;
+  if (slab_count() > 1) assign_slabs();
   if (step_ >= next_bed_height_step_) update_bed_height();
   compute_forces();
   integrate::kick(state_.velocity, state_.force, state_.inv_mass, 0.5 * dt_);
@@ -212,6 +212,25 @@ std::array<double, 3> Simulation::bed_heights_all_definitions() {
   return {bed_height_by(wind::BedHeightDefinition::SolidFraction),
           bed_height_by(wind::BedHeightDefinition::Wind),
           bed_height_by(wind::BedHeightDefinition::Geometric)};
+}
+
+void Simulation::assign_slabs() {
+  // The bed heights need every grain, as does drag on all grains; otherwise the winds use
+  // only grains above their slab's h + z_0, so grains at or below the lowest of these need
+  // no slab this step (the same grains, in the same order, reach each wind).
+  const double z0 = config_.wind.roughness_length;
+  if (step_ >= next_bed_height_step_ || config_.wind.drag_application == wind::DragApplication::AllGrains) {
+    partition_.assign(state_);
+    return;
+  }
+  double lowest = slab_bed_heights_[0] + z0;
+  for (const double h : slab_bed_heights_) lowest = std::min(lowest, h + z0);
+  partition_.assign_above(state_, lowest);
+}
+
+const wind::SlabPartition& Simulation::slab_partition() {
+  if (!partition_.complete()) partition_.assign(state_);
+  return partition_;
 }
 
 void Simulation::hold_fixed_grains() {

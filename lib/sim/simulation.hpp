@@ -77,8 +77,9 @@ class Simulation {
   /// Every slab's wind (model.md §11).
   [[nodiscard]] const wind::SlabWind& slab_wind() const { return wind_; }
   [[nodiscard]] std::size_t slab_count() const { return wind_.count(); }
-  /// Several slabs: which slab holds each grain, for the current state.
-  [[nodiscard]] const wind::SlabPartition& slab_partition() const { return partition_; }
+  /// Several slabs: which slab holds each grain, every grain, for the current state (the
+  /// steps sort only the grains that can be aloft; this completes the sort when needed).
+  [[nodiscard]] const wind::SlabPartition& slab_partition();
   /// h of each slab used by the dynamics [m]; with one slab, bed_height().
   [[nodiscard]] std::span<const double> slab_bed_heights() const {
     return slab_count() == 1 ? std::span<const double>(&bed_height_, 1) : std::span<const double>(slab_bed_heights_);
@@ -115,6 +116,7 @@ class Simulation {
   [[nodiscard]] double bed_height_by(wind::BedHeightDefinition definition);
   [[nodiscard]] double wind_based_bed_height();
   void hold_fixed_grains();
+  void assign_slabs();
   void check_sanity() const;
 
   SimulationConfig config_;

@@ -32,7 +32,7 @@ std::optional<reproduction::MovedAside> claim_folder(const SpaceSpec& spec, cons
                                                      const SpaceRunOptions& options) {
   const std::string bed_toml = options.provenance_of(bed_config(spec, base)).config_toml;
   const sim::ResultsIdentity wanted =
-      space_identity(spec, base, options.provenance_of(plan.points.front().config).config_toml);
+      space_identity(spec, options.provenance_of(plan.points.front().config).config_toml);
   std::string conflict;
   try {
     if (std::filesystem::exists(record_file(folder)))

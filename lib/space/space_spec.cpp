@@ -97,8 +97,7 @@ ensemble::SweepPlan space_plan(const SpaceSpec& s, const sim::SimulationConfig& 
   return plan;
 }
 
-sim::ResultsIdentity space_identity(const SpaceSpec& s, const sim::SimulationConfig& base, const std::string& config_toml) {
-  (void)base;
+sim::ResultsIdentity space_identity(const SpaceSpec& s, const std::string& config_toml) {
   sim::ResultsIdentity id;
   id.preset = "space";
   id.config = sim::toml_key_values(config_toml);

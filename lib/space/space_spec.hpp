@@ -55,8 +55,7 @@ struct SpaceSpec {
 
 /// What a space folder holds, for sim::results_conflict: preset "space", the bed's
 /// configuration with the slab keys, every step's two u* in order, the samples.
-[[nodiscard]] sim::ResultsIdentity space_identity(const SpaceSpec& spec, const sim::SimulationConfig& base,
-                                                  const std::string& config_toml);
+[[nodiscard]] sim::ResultsIdentity space_identity(const SpaceSpec& spec, const std::string& config_toml);
 
 /// <folder>/space-record.json: the identity and the spec, written before anything runs.
 [[nodiscard]] std::filesystem::path record_file(const std::filesystem::path& folder);

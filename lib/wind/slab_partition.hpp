@@ -19,6 +19,14 @@ class SlabPartition {
 
   /// Sorts the grains of `state` (x wrapped into the box) into their slabs.
   void assign(const core::ParticleState& state);
+  /// Sorts only the grains whose centre is above `height` [m] into their slabs; the others
+  /// are in none (slab_of() = kNoSlab). For a wind that drags only grains above h + z_0, with
+  /// `height` the lowest slab's h + z_0, this gives every slab's wind the grains it uses, in
+  /// the same order, at a fraction of the cost: most grains rest in the bed.
+  void assign_above(const core::ParticleState& state, double height);
+  /// Whether the last assignment holds every grain (assign(), not assign_above()).
+  [[nodiscard]] bool complete() const { return complete_; }
+  static constexpr std::uint32_t kNoSlab = 0xffffffffu;
 
   [[nodiscard]] std::size_t count() const { return count_; }
   [[nodiscard]] double slab_length() const { return slab_length_; }  ///< [m]
@@ -38,6 +46,8 @@ class SlabPartition {
   std::vector<std::size_t> start_;  // count_ + 1 offsets into order_
   std::vector<Eigen::Index> order_;
   std::vector<std::size_t> fill_;  // assign(): the next free place of each slab in order_
+  std::vector<Eigen::Index> placed_;  // assign_above(): the grains above the height
+  bool complete_ = false;
 };
 
 }  // namespace saltation::wind

@@ -74,16 +74,15 @@ TEST(SpaceSpec, KeysTheCommandSetsMustNotComeFromTheBase) {
 TEST(SpaceSpec, TheRecordHoldsTheIdentityAndAnotherOneConflicts) {
   SpaceSpec s;
   s.steps = {{1.0, 1.2}, {1.6, 1.8}};
-  const sim::SimulationConfig base;
   const std::string toml = "[wind]\nshear_velocity = 1.0\n[time]\nend_time = 1.5\n";
-  const sim::ResultsIdentity id = space_identity(s, base, toml);
+  const sim::ResultsIdentity id = space_identity(s, toml);
   EXPECT_EQ(id.shear_velocities, (std::vector<double>{1.0, 1.2, 1.6, 1.8}));
   EXPECT_FALSE(id.config.count("wind.shear_velocity")) << "the pairs' values are compared as the sweep's u*";
   const sim::ResultsIdentity back = identity_in(space_record(s, id), "space-record.json");
   EXPECT_EQ(sim::results_conflict(back, id), "");
   SpaceSpec more = s;
   more.samples = 6;
-  const std::string conflict = sim::results_conflict(back, space_identity(more, base, toml));
+  const std::string conflict = sim::results_conflict(back, space_identity(more, toml));
   EXPECT_NE(conflict.find("samples"), std::string::npos) << conflict;
   EXPECT_THROW((void)identity_in(nlohmann::json{{"format_version", 99}}, "x.json"), std::runtime_error);
 }

@@ -73,6 +73,42 @@ TEST(SlabPartition, EveryGrainIsInTheSlabHoldingItsCentreInIndexOrder) {
   EXPECT_EQ(p.slab_of()[4], 0u);  // x = L is x = 0
 }
 
+TEST(SlabPartition, SortingOnlyTheGrainsAboveAHeightKeepsTheirOrderAndLeavesTheRestInNoSlab) {
+  const core::PeriodicBox box{40 * kDiameter, 7.5 * kDiameter, 400 * kDiameter};
+  core::Rng rng(9);
+  core::ParticleState s;
+  add_cloud(s, box, rng, 300, 0.5 * kDiameter, 30 * kDiameter, -1.0, 1.0, 0.5);
+  const double height = 10 * kDiameter;
+  SlabPartition all(box.length_x, 8), above(box.length_x, 8);
+  all.assign(s);
+  above.assign_above(s, height);
+  EXPECT_TRUE(all.complete());
+  EXPECT_FALSE(above.complete());
+  std::size_t placed = 0;
+  for (std::size_t j = 0; j < 8; ++j) {
+    std::vector<Eigen::Index> expected;
+    for (const Eigen::Index i : all.members(j))
+      if (s.position(2, i) > height) expected.push_back(i);
+    const auto got = above.members(j);
+    EXPECT_EQ(std::vector<Eigen::Index>(got.begin(), got.end()), expected) << "slab " << j;
+    placed += got.size();
+  }
+  ASSERT_GT(placed, 0u);
+  ASSERT_LT(placed, s.size());
+  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(s.size()); ++i)
+    EXPECT_EQ(above.slab_of()[static_cast<std::size_t>(i)],
+              s.position(2, i) > height ? all.slab_of()[static_cast<std::size_t>(i)] : SlabPartition::kNoSlab);
+  // A slab's wind given only the grains above its h + z_0 is the wind given all of them.
+  WindParams params;
+  const std::vector<double> u{1.2, 1.2, 1.2, 1.2, 1.8, 1.8, 1.8, 1.8};
+  const std::vector<double> h(8, height - params.roughness_length);
+  SlabWind from_all(params, u, box), from_above(params, u, box);
+  Eigen::Matrix3Xd f1 = Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(s.size())), f2 = f1;
+  (void)from_all.apply(s, s.velocity, h, &all, 0.0, f1);
+  (void)from_above.apply(s, s.velocity, h, &above, 0.0, f2);
+  EXPECT_TRUE(same_bits(f1, f2));
+}
+
 TEST(SlabParams, TheDefaultIsOneSlabWithoutAStretch) {
   const SlabParams p;
   EXPECT_TRUE(p.validate(50).empty());
