@@ -25,7 +25,7 @@ def cell(row, scale=1.0):
     if row is None or row["value"] is None:
         return "–"
     value = fmt(row["value"], scale)
-    if row["variation"] == row.get("base_name", "base") or row["verdict"] == "base":
+    if row["verdict"] == "base":  # the base row: the interval of its own value
         if row["low"] is None:
             return f"{value} (no interval)"
         return f"{value} [{fmt(row['low'], scale)}, {fmt(row['high'], scale)}]"
