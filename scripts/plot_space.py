@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Figures of a `saltation space` folder (issue 30, model.md §11) from its space.json and runs.
+"""Figures of a `saltation space` folder (issue 30, model.md §11) from its space.json and the
+samples' reduced files (reduced/<label>/sample_*.h5, lib/space/reduced_sample.hpp).
 
     /usr/bin/python3 scripts/plot_space.py <space folder>
 
@@ -40,14 +41,14 @@ def slab_model(xi, qs, q0, ls, ell):
 
 
 def samples(folder, label):
-    files = sorted(glob.glob(os.path.join(folder, "runs", label, "sample_*.h5")))
+    files = sorted(glob.glob(os.path.join(folder, "reduced", label, "sample_*.h5")))
     out = []
     for f in files:
         with h5py.File(f, "r") as h:
             s = h["slabs"]
             out.append({"time": s["time"][()], "x": s["x"][()], "ell": float(s.attrs["slab_length"]),
                         "h": s["bed_height"][()], "Q": s["Q"][()],
-                        "Q1": s["Q_above_1d"][()] if "Q_above_1d" in s else None})
+                        "Q1": s["Q_above_1d"][()]})
     return out
 
 
@@ -111,8 +112,6 @@ def bed_figure(point, runs, window, d, out):
 
 
 def map_figure(point, runs, d, out):
-    if any(r["Q1"] is None for r in runs):
-        return  # the run did not record the counting offset 1 d
     t, x = runs[0]["time"], runs[0]["x"]
     dens = np.mean([(r["Q"] - r["Q1"]) / d for r in runs], axis=0)
     fig, ax = plt.subplots(figsize=(6.5, 4))

@@ -99,6 +99,7 @@ JobsResult run_jobs(const std::vector<Job>& jobs, const sim::PreparedBed& bed, c
         const auto outcome = job.start_from.empty()
                                  ? sim::run_sample(job.config, bed, run)
                                  : sim::run_from_state(job.config, sim::load_final_state(job.start_from), run);
+        if (outcome == sim::RunOutcome::Completed && options.on_completed) options.on_completed(job);
         const std::lock_guard lock(mutex);
         rate[k] = 0.0;
         if (outcome == sim::RunOutcome::Completed) {

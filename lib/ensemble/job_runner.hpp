@@ -41,6 +41,11 @@ struct JobsOptions {
   /// in a fixed order, whatever the threads) runs with sim::RunOptions::signal_at; 0: none.
   std::size_t signal_job = 0;
   sim::SignalAtTime signal_at;
+  /// Called from the worker thread when a job's run has completed (its output in place),
+  /// before it counts as completed: e.g. to reduce the sample at once. An exception fails
+  /// the job with its message; its output stays, so a rerun skips the run. Not called for
+  /// jobs found finished on disk.
+  std::function<void(const Job&)> on_completed;
 };
 
 struct JobsResult {

@@ -20,9 +20,7 @@ std::filesystem::path ensemble_file(const SweepPlan& plan, const SweepPoint& poi
   return plan.folder / "ensemble" / (point.label + ".h5");
 }
 
-namespace {
-// The jobs of a plan, writing nothing.
-std::vector<Job> plan_jobs(const SweepPlan& plan,
+std::vector<Job> planned_jobs(const SweepPlan& plan,
                            const std::function<sim::Provenance(const sim::SimulationConfig&)>& provenance_of) {
   std::vector<Job> jobs;
   // Interleave the shear velocities so that an interrupted sweep has some samples of each.
@@ -39,18 +37,17 @@ std::vector<Job> plan_jobs(const SweepPlan& plan,
   }
   return jobs;
 }
-}  // namespace
 
 std::vector<Job> sweep_jobs(const SweepPlan& plan,
                             const std::function<sim::Provenance(const sim::SimulationConfig&)>& provenance_of) {
-  auto jobs = plan_jobs(plan, provenance_of);
+  auto jobs = planned_jobs(plan, provenance_of);
   for (const auto& job : jobs) std::filesystem::create_directories(job.output.parent_path());
   return jobs;
 }
 
 std::vector<std::string> sweep_conflicts(
     const SweepPlan& plan, const std::function<sim::Provenance(const sim::SimulationConfig&)>& provenance_of) {
-  std::vector<std::string> out = output_conflicts(plan_jobs(plan, provenance_of));  // writes nothing
+  std::vector<std::string> out = output_conflicts(planned_jobs(plan, provenance_of));
   for (const auto& point : plan.points) {
     const std::string wanted = provenance_of(point.config).config_toml;
     const auto ensemble = ensemble_file(plan, point);

@@ -37,8 +37,12 @@ struct SweepPlan {
 /// The default label of a shear velocity: "ustar_1.20".
 [[nodiscard]] std::string shear_label(double shear_velocity);
 
-/// The jobs of a plan; `provenance_of` gives each job's provenance from its config. Makes
-/// each output's folder.
+/// The jobs of a plan, samples interleaved across the points (sample 0 of every point, then
+/// sample 1, ...); `provenance_of` gives each job's provenance from its config. Writes nothing.
+[[nodiscard]] std::vector<Job> planned_jobs(
+    const SweepPlan& plan, const std::function<sim::Provenance(const sim::SimulationConfig&)>& provenance_of);
+
+/// planned_jobs, and each output's folder made.
 [[nodiscard]] std::vector<Job> sweep_jobs(
     const SweepPlan& plan, const std::function<sim::Provenance(const sim::SimulationConfig&)>& provenance_of);
 

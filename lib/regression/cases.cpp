@@ -15,8 +15,9 @@
 #include "ensemble/reduction.hpp"
 #include "integrate/dem_step.hpp"
 #include "io/h5_file.hpp"
-#include "regression/h5_tree.hpp"
+#include "io/h5_tree.hpp"
 #include "sim/placement.hpp"
+#include "sim/provenance_file.hpp"
 #include "sim/run.hpp"
 #include "sim/simulation.hpp"
 #include "wind/wind_profile.hpp"
@@ -25,6 +26,13 @@ namespace saltation::regression {
 namespace {
 
 namespace fs = std::filesystem;
+
+// /provenance in the layout sim's run files use, and the file marked as the result of
+// `case_name` (attribute "regression_case" on "/").
+void write_case_provenance(io::H5File& f, const std::string& case_name, const sim::Provenance& p) {
+  f.set_attribute("/", "regression_case", case_name);
+  sim::write_provenance(f, p);
+}
 
 // ---- perturbation (the --jitter measurement) ----
 
@@ -356,11 +364,11 @@ void compute_mini_ensemble(const CaseContext& ctx, const fs::path& out) {
 
   io::H5File f = io::H5File::create(out);
   const io::H5File in = io::H5File::open_read(reduced);
-  copy_tree(in, f, "/");
+  io::copy_tree(in, f, "/");
   // The companion's per-sample curves and time-resolved profiles, so that the reference
   // holds the whole reduction.
   const io::H5File samples = io::H5File::open_read(ensemble::samples_file(reduced));
-  for (const char* group : {"/samples", "/profiles", "/profiles_std"}) copy_tree(samples, f, group);
+  for (const char* group : {"/samples", "/profiles", "/profiles_std"}) io::copy_tree(samples, f, group);
   // The reducer wrote the full provenance (sim::write_provenance).
   f.set_attribute("/", "regression_case", "mini_ensemble");
 

@@ -6,7 +6,7 @@
 
 #include "io/diff_report.hpp"
 #include "io/h5_file.hpp"
-#include "regression/h5_tree.hpp"
+#include "io/h5_tree.hpp"
 
 namespace saltation::regression {
 namespace {
@@ -66,7 +66,7 @@ TierResult compare_physics(const std::filesystem::path& result, const std::files
   std::set<std::string> keys, datasets;
   for (const auto& path : {result, reference}) {
     const io::H5File f = io::H5File::open_read(path);
-    for (const auto& k : list_entries(f)) {
+    for (const auto& k : io::list_entries(f)) {
       keys.insert(k);
       if (k.find('@') == std::string::npos) datasets.insert(k);
     }

@@ -11,6 +11,8 @@
 #include "analysis/estimate_json.hpp"
 #include "io/h5_file.hpp"
 #include "io/json_number.hpp"
+#include "space/reduced_sample.hpp"
+#include "space/slab_rows.hpp"
 
 namespace saltation::space {
 
@@ -21,10 +23,7 @@ std::vector<std::vector<double>> rows_of(const io::H5File& f, const std::filesys
   const std::string path = "/slabs/" + name;
   if (!f.exists(path))
     throw std::runtime_error(fmt::format("{}: no {} (a run with one slab, or another counting selection)", file.string(), path));
-  const Eigen::MatrixXd m = f.read_matrix(path);
-  std::vector<std::vector<double>> rows(static_cast<std::size_t>(m.rows()));
-  for (Eigen::Index r = 0; r < m.rows(); ++r) rows[static_cast<std::size_t>(r)].assign(m.row(r).begin(), m.row(r).end());
-  return rows;
+  return read_rows(f, path);
 }
 
 // The row nearest to time t.
@@ -113,7 +112,7 @@ nlohmann::json analyse_space(const SpaceSpec& spec, const ensemble::SweepPlan& p
   nlohmann::json points = nlohmann::json::array(), unfinished = nlohmann::json::array();
   for (std::size_t i = 0; i < plan.points.size(); ++i) {
     const auto& point = plan.points[i];
-    const auto files = ensemble::sample_files(plan, point);
+    const auto files = reduced_files(plan, point);
     if (!std::all_of(files.begin(), files.end(), [](const auto& f) { return std::filesystem::exists(f); })) {
       unfinished.push_back(point.label);
       continue;

@@ -14,7 +14,8 @@
 
 namespace saltation::space {
 
-/// What one sample's run file holds under /slabs, for one selection.
+/// What one sample's file holds under /slabs, for one selection: its reduced file
+/// (reduced_sample.hpp), or its run file, whose /slabs has the same layout.
 struct SlabRecord {
   std::vector<double> x;        ///< slab centres [m]
   double slab_length = 0.0;     ///< [m]
@@ -35,7 +36,7 @@ struct StepSlabs {
 };
 [[nodiscard]] StepSlabs step_slabs(const std::vector<SlabRecord>& samples, double window_begin, double window_end);
 
-/// The analysis of every step of `plan` whose sample files all exist (others are listed as
+/// The analysis of every step of `plan` whose reduced files all exist (others are listed as
 /// unfinished): the JSON written as space.json (docs/space-saturation.md).
 [[nodiscard]] nlohmann::json analyse_space(const SpaceSpec& spec, const ensemble::SweepPlan& plan, std::uint64_t seed);
 

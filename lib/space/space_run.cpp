@@ -7,10 +7,10 @@
 #include <stdexcept>
 
 #include "ensemble/ranked_jobs.hpp"
-#include "ensemble/reduction.hpp"
 #include "ensemble/sweep.hpp"
 #include "sim/bed_preparation.hpp"
 #include "sim/run_files.hpp"
+#include "space/reduced_sample.hpp"
 #include "space/space_analysis.hpp"
 #include "study/study_record.hpp"
 
@@ -42,6 +42,9 @@ std::optional<reproduction::MovedAside> claim_folder(const SpaceSpec& spec, cons
     conflict = e.what();
   }
   std::vector<std::string> files = ensemble::sweep_conflicts(plan, options.provenance_of);
+  for (const auto& job : ensemble::planned_jobs(plan, options.provenance_of))
+    if (const auto r = reduced_file(job.output); std::filesystem::exists(r))
+      if (auto c = sim::file_config_conflict(r, job.provenance.config_toml); !c.empty()) files.push_back(std::move(c));
   if (std::filesystem::exists(folder / "bed.h5"))
     if (auto c = sim::file_config_conflict(folder / "bed.h5", bed_toml); !c.empty()) files.insert(files.begin(), c);
   auto moved = reproduction::check_results_folder(folder, conflict, files, options.force);
@@ -60,8 +63,12 @@ void prepare_bed_once(const SpaceSpec& spec, const sim::SimulationConfig& base, 
 }
 
 bool point_finished(const ensemble::SweepPlan& plan, const ensemble::SweepPoint& p) {
-  const auto e = ensemble::ensemble_file(plan, p);
-  return std::filesystem::exists(e) && std::filesystem::exists(ensemble::samples_file(e));
+  const auto files = reduced_files(plan, p);
+  return std::all_of(files.begin(), files.end(), [](const auto& f) { return std::filesystem::exists(f); });
+}
+
+void reduce(const SpaceSpec& spec, const std::filesystem::path& run_file) {
+  write_reduced_file(run_file, reduced_file(run_file), spec.selection, spec.window_begin, spec.end_time);
 }
 
 }  // namespace
@@ -79,38 +86,46 @@ SpaceRunResult run_space(const SpaceSpec& spec, const sim::SimulationConfig& bas
       throw std::invalid_argument(fmt::format("--only {}: not one of the --step pairs", label));
   const ensemble::SweepPlan plan = space_plan(spec, base, folder);
   SpaceRunResult result;
-  // Rank 0 checks the folder and decides what is finished, so that all ranks see one file system.
-  std::string finished(plan.points.size(), '0');
+  // A sample is finished when its reduced file exists, whether or not its run file is still
+  // here (reduced_sample.hpp). Rank 0 checks the folder, reduces the finished run files that
+  // a kill left unreduced, and decides what is finished, so that all ranks see one file system.
+  const std::vector<ensemble::Job> planned = ensemble::planned_jobs(plan, options.provenance_of);
+  std::string finished(planned.size(), '0');
   if (comm.rank() == 0) {
     result.moved_aside = claim_folder(spec, base, plan, folder, options);
-    for (std::size_t i = 0; i < plan.points.size(); ++i) finished[i] = point_finished(plan, plan.points[i]) ? '1' : '0';
+    for (std::size_t k = 0; k < planned.size(); ++k) {
+      const auto& run_file = planned[k].output;
+      if (!std::filesystem::exists(reduced_file(run_file)) && std::filesystem::exists(run_file)) reduce(spec, run_file);
+      finished[k] = std::filesystem::exists(reduced_file(run_file)) ? '1' : '0';
+    }
   }
   finished = comm.broadcast(finished);
-  ensemble::SweepPlan todo = plan;
-  todo.points.clear();
-  for (std::size_t i = 0; i < plan.points.size(); ++i) {
-    const bool wanted = options.only.empty() ||
-                        std::find(options.only.begin(), options.only.end(), plan.points[i].label) != options.only.end();
-    if (finished[i] == '0' && wanted) todo.points.push_back(plan.points[i]);
-  }
-  result.skipped = static_cast<std::size_t>(std::count(finished.begin(), finished.end(), '1')) * plan.samples;
-  if (!todo.points.empty()) {
+  const auto wanted = [&](const std::filesystem::path& run_file) {  // runs/<label>/sample_<k>.h5
+    const std::string label = run_file.parent_path().filename().string();
+    return options.only.empty() || std::find(options.only.begin(), options.only.end(), label) != options.only.end();
+  };
+  std::vector<ensemble::Job> todo;
+  for (std::size_t k = 0; k < planned.size(); ++k)
+    if (finished[k] == '0' && wanted(planned[k].output)) todo.push_back(planned[k]);
+  result.skipped = static_cast<std::size_t>(std::count(finished.begin(), finished.end(), '1'));
+  if (!todo.empty()) {
     if (comm.rank() == 0) prepare_bed_once(spec, base, folder, options);
     comm.barrier();
+    for (const auto& job : todo) std::filesystem::create_directories(job.output.parent_path());
     const sim::PreparedBed bed = sim::load_bed(folder / "bed.h5");
     ensemble::JobsOptions jobs;
     jobs.threads = options.threads;
     jobs.stop_requested = options.stop_requested;
     jobs.signal_job = options.signal_job;
     jobs.signal_at = options.signal_at;
+    jobs.on_completed = [&](const ensemble::Job& job) { reduce(spec, job.output); };
     if (comm.rank() == 0) jobs.progress = options.jobs_progress;
-    const auto r = ensemble::run_jobs_on_ranks(ensemble::sweep_jobs(todo, options.provenance_of), bed, jobs, comm);
+    const auto r = ensemble::run_jobs_on_ranks(todo, bed, jobs, comm);
     result.completed = r.completed;
     result.skipped += r.skipped;
     result.errors = r.errors;
     result.interrupted = r.interrupted;
     if (!r.errors.empty() || r.interrupted) return result;
-    if (comm.rank() == 0) (void)ensemble::reduce_sweep(todo, options.provenance_of);
     comm.barrier();
   }
   if (comm.rank() == 0) {

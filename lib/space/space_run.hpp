@@ -2,9 +2,10 @@
 // Runs a `saltation space` folder (issue 30): checks the folder (space-record.json and every
 // file a run would reuse; refuses another configuration, or with `force` moves the folder
 // aside, as `reproduce` does), prepares the long bed once, runs every unfinished sample of
-// the steps through the sweep machinery (threads, MPI ranks, checkpoints, resume), reduces
-// each finished step's ensemble, and when every step is finished writes space.json and
-// space.csv (space_analysis.hpp).
+// the steps through the sweep machinery (threads, MPI ranks, checkpoints, resume), writes
+// each sample's reduced file as soon as the sample finishes (reduced_sample.hpp: what is
+// committed, and what makes a sample finished), and when every step is finished writes
+// space.json and space.csv from the reduced files (space_analysis.hpp).
 #include <atomic>
 #include <filesystem>
 #include <functional>

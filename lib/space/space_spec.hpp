@@ -48,7 +48,7 @@ struct SpaceSpec {
 [[nodiscard]] std::string step_label(const WindStep& step);
 
 /// One sweep point per step, `spec.samples` each, in `folder` (runs/<label>/sample_<k>.h5,
-/// ensemble/<label>.h5): the sweep machinery's streams, so adding a step or samples never
+/// reduced/<label>/sample_<k>.h5): the sweep machinery's streams, so adding a step or samples never
 /// changes existing ones.
 [[nodiscard]] ensemble::SweepPlan space_plan(const SpaceSpec& spec, const sim::SimulationConfig& base,
                                              const std::filesystem::path& folder);

@@ -20,7 +20,7 @@ args=("${small[@]}" --box-length 16 --slab-length 4 --step 0.8:1.2 --end-time 0.
 "$mpiexec" --allow-run-as-root --oversubscribe -np 2 "$bin" space --out two "${args[@]}" > two.log 2>&1 ||
   { cat two.log; exit 1; }
 files=$(cd one && find . -name '*.h5' | LC_ALL=C sort)
-[[ $(echo "$files" | wc -l) -eq 5 ]] || { echo "expected bed, 2 samples, the ensemble and its companion: $files"; exit 1; }
+[[ $(echo "$files" | wc -l) -eq 5 ]] || { echo "expected bed, 2 samples and their 2 reduced files: $files"; exit 1; }
 for f in $files; do
   [[ -f two/$f ]] || { echo "missing under np 2: $f"; exit 1; }
   h5diff --exclude-path /provenance "one/$f" "two/$f" > /dev/null || { echo "$f differs under np 2"; exit 1; }

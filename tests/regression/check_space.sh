@@ -2,8 +2,11 @@
 # `saltation space` end to end (issue 30) on a long box of the tests' small bed: 400 d x 4 d
 # (3000 bed grains, 400 d tall), 16 slabs of 25 d, u* 0.8 -> 1.2 m/s, 2 samples x 0.1 s.
 # - one run, uninterrupted, writes space.json (also printed by --json), space.csv, the three
-#   figures, sample files with /slabs of one column per slab, and provenance recording the
-#   space.* keys it ran with;
+#   figures, sample files with /slabs of one column per slab and their reduced files, and
+#   provenance recording the space.* keys it ran with;
+# - the reduced files alone (the run files removed) finish the folder: nothing is rerun and
+#   the analysis is the same; run files without their reduced files are reduced on the next
+#   start (the same bytes); a reduced file of another configuration is refused, naming it;
 # - a run stopped by SIGINT at a fixed step of its second sample (the hidden --test-signal),
 #   then rerun, exits 130 first, resumes from its checkpoints (resume_checks.py) and gives the
 #   same bytes outside /provenance, the same space.csv and space.json;
@@ -27,7 +30,8 @@ snapshot() { (cd "$1" && find . -type f -print0 | LC_ALL=C sort -z | xargs -0 sh
 
 "$bin" space --out whole "${two[@]}" --json > whole.json 2> whole.log || { cat whole.log; exit 1; }
 for f in space.json space.csv space-record.json bed.h5 space_flux_step_0.80_1.20.png space_bed_step_0.80_1.20.pdf \
-         space_map_step_0.80_1.20.png runs/step_0.80_1.20/sample_00.h5 runs/step_0.80_1.20/sample_01.h5; do
+         space_map_step_0.80_1.20.png runs/step_0.80_1.20/sample_00.h5 runs/step_0.80_1.20/sample_01.h5 \
+         reduced/step_0.80_1.20/sample_00.h5 reduced/step_0.80_1.20/sample_01.h5; do
   [[ -s whole/$f ]] || { echo "missing or empty: whole/$f"; exit 1; }
 done
 
@@ -50,7 +54,7 @@ whole, other, printed = sys.argv[1:4]
 fw = sorted(os.path.relpath(p, whole) for p in glob.glob(whole + "/**/*.h5", recursive=True))
 fo = sorted(os.path.relpath(p, other) for p in glob.glob(other + "/**/*.h5", recursive=True))
 assert fw == fo, set(fw) ^ set(fo)
-assert len(fw) == 1 + 2 + 2, fw  # bed, 2 runs, the ensemble and its companion
+assert len(fw) == 1 + 2 + 2, fw  # bed, 2 runs, their 2 reduced files
 for f in fw:
     r = subprocess.run(["h5diff", "--exclude-path", "/provenance", f"{whole}/{f}", f"{other}/{f}"], capture_output=True, text=True)
     assert r.returncode == 0, f"{f} differs:\n{r.stdout[:2000]}"
@@ -74,6 +78,35 @@ assert [f["step"] for f in p["fits"]] == ["up", "down"], [f["step"] for f in p["
 assert all(len(f["distance"]) == 8 for f in p["fits"])
 print("space: interrupted and resumed == whole; 16 slabs with their u* and keys recorded")
 PY
+
+# The reduced files are what makes a sample finished (what a folder commits): without its run
+# files the folder reruns nothing and gives the same analysis, and its figures are drawn.
+cp -r whole reduced_only && rm -r reduced_only/runs reduced_only/space.json reduced_only/space_*.png
+"$bin" space --out reduced_only "${two[@]}" --json > reduced_only.json 2> reduced_only.log || { cat reduced_only.log; exit 1; }
+grep -q "0 samples run, 2 found finished" reduced_only.log || { echo "reran samples with reduced files"; cat reduced_only.log; exit 1; }
+[[ ! -e reduced_only/runs/step_0.80_1.20/sample_00.h5 && -s reduced_only/space_flux_step_0.80_1.20.png ]] \
+  || { echo "no figures from the reduced files, or a run was redone"; exit 1; }
+cmp whole/space.json reduced_only/space.json || { echo "space.json differs without the run files"; exit 1; }
+cmp whole.json reduced_only.json || { echo "--json differs without the run files"; exit 1; }
+# A run file that a kill left without its reduced file is reduced on the next start: the same bytes.
+cp -r whole unreduced && rm -r unreduced/reduced unreduced/space.json
+"$bin" space --out unreduced "${two[@]}" --no-plots > unreduced.log 2>&1 || { cat unreduced.log; exit 1; }
+grep -q "0 samples run, 2 found finished" unreduced.log || { echo "reran samples with run files"; cat unreduced.log; exit 1; }
+for k in 00 01; do cmp {whole,unreduced}/reduced/step_0.80_1.20/sample_$k.h5 || { echo "re-reduced sample $k differs"; exit 1; }; done
+cmp whole/space.json unreduced/space.json || { echo "space.json differs after re-reducing"; exit 1; }
+# A reduced file of another configuration is refused like a run file, naming it.
+/usr/bin/python3 - reduced_only/reduced/step_0.80_1.20/sample_01.h5 <<'PY2'
+import sys
+import h5py
+with h5py.File(sys.argv[1], "r+") as h:
+    text = h["provenance/config"][()].decode().replace("shear_velocity_2 = 1.2", "shear_velocity_2 = 1.3")
+    del h["provenance/config"]
+    h["provenance/config"] = text
+PY2
+status=0; "$bin" space --out reduced_only "${two[@]}" --no-plots > reduced_other.log 2>&1 || status=$?
+[[ $status -eq 1 ]] && grep -q "reduced/step_0.80_1.20/sample_01.h5" reduced_other.log && grep -q "shear_velocity_2" reduced_other.log \
+  || { echo "a reduced file of another configuration: status $status"; cat reduced_other.log; exit 1; }
+echo "space: the reduced files alone finish the folder, with the same analysis; a kill's unreduced run is reduced; another configuration's is refused"
 
 # Refusals: nothing written, the folder as it was.
 before=$(snapshot whole)

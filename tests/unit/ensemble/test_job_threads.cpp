@@ -1,11 +1,14 @@
 // An ensemble is the same bits for 1, 2 and 3 worker threads: every sample file and the
 // reduced ensemble file (each sample is one single-threaded run; the reduction is ordered);
-// and the test hook that interrupts the n-th job does so at the same step for any threads.
+// the test hook that interrupts the n-th job does so at the same step for any threads; and the
+// completion hook (JobsOptions::on_completed) sees each run once, with its output in place.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <csignal>
 #include <filesystem>
+#include <mutex>
+#include <set>
 
 #include "ensemble/job_runner.hpp"
 #include "ensemble/reduction.hpp"
@@ -104,5 +107,38 @@ TEST(EnsembleThreads, TheSignalledJobStopsAtTheSameStepForAnyThreads) {
   EXPECT_GT(stopped_at[0], 0.002);
   EXPECT_LT(stopped_at[0], 0.0051);  // the first sample after the signal
   EXPECT_EQ(stopped_at[1], stopped_at[0]);
+  std::filesystem::remove_all(dir);
+}
+
+// A run's completion hook is called once per run this call completes, with the output in
+// place, from any worker thread; never for a job found finished. An exception in it fails that
+// job, naming its output, which stays, so that a rerun skips the run.
+TEST(EnsembleThreads, TheCompletionHookSeesEachRunOnceAndItsFailureFailsTheJob) {
+  const auto dir = test::temp_dir();
+  const auto bed = sim::prepare_bed(test::small_config());
+  const auto jobs = jobs_in(dir);
+  std::filesystem::create_directories(dir);
+  std::mutex m;
+  std::multiset<std::filesystem::path> seen;
+  ensemble::JobsOptions options;
+  options.threads = 2;
+  options.on_completed = [&](const ensemble::Job& j) {
+    const std::lock_guard lock(m);
+    EXPECT_TRUE(std::filesystem::exists(j.output)) << j.output;
+    seen.insert(j.output);
+    if (j.output == jobs[1].output) throw std::runtime_error("hook failed");
+  };
+  const auto first = ensemble::run_jobs(jobs, bed, options);
+  EXPECT_EQ(seen, (std::multiset<std::filesystem::path>{jobs[0].output, jobs[1].output, jobs[2].output}));
+  ASSERT_EQ(first.errors.size(), 1u);
+  EXPECT_NE(first.errors[0].find(jobs[1].output.string()), std::string::npos) << first.errors[0];
+  EXPECT_NE(first.errors[0].find("hook failed"), std::string::npos) << first.errors[0];
+  EXPECT_EQ(first.completed, 2u);
+  EXPECT_TRUE(std::filesystem::exists(jobs[1].output));
+  seen.clear();
+  const auto again = ensemble::run_jobs(jobs, bed, options);
+  EXPECT_TRUE(again.errors.empty());
+  EXPECT_EQ(again.skipped, kSamples);
+  EXPECT_TRUE(seen.empty());
   std::filesystem::remove_all(dir);
 }
