@@ -4,7 +4,7 @@ samples' reduced files (reduced/<label>/sample_*.h5, lib/space/reduced_sample.hp
 
     /usr/bin/python3 scripts/plot_space.py <space folder>
 
-Per pair of shear velocities (label step_U1_U2), three figures, each as .png and .pdf:
+Per pair of shear velocities (label step_U1_U2), four figures, each as .png and .pdf:
 - space_flux_<label>: Q(x)/Q_s against the distance behind each step (step at L/2 from u*_1
   to u*_2, step at 0 from u*_2 back to u*_1), the slabs' sample means over the window as
   dots with the samples' standard error, and the fitted slab-averaged law drawn where the
@@ -12,7 +12,9 @@ Per pair of shear velocities (label step_U1_U2), three figures, each as .png and
 - space_bed_<label>: each slab's bed height over time, minus its value at the window's
   start, in diameters, sample mean (the step-up side erodes, the step-down side fills);
 - space_map_<label>: the flux density just above the bed, rho<v_x> averaged over the first
-  diameter above each slab's h, (Q - Q_above_1d)/d, as a space-time map (sample mean).
+  diameter above each slab's h, (Q - Q_above_1d)/d, as a space-time map (sample mean);
+- space_box_<label>: Q(x) round the whole box with the whole-box law's free and anchored fits
+  and the anchors (the homogeneous Q_s) per stretch (space.json `periodic`).
 """
 import glob
 import json
@@ -126,6 +128,43 @@ def map_figure(point, runs, d, out):
     save(fig, out)
 
 
+def box_figure(point, runs, window, out):
+    """Q(x) round the whole box with the whole-box law (space.json `periodic`): the free and the
+    anchored fit where they have a curve, and the anchors (the homogeneous Q_s) per stretch."""
+    periodic = point.get("periodic")
+    if periodic is None:
+        return
+    x = np.array(point["x"])
+    per = [r["Q"][(r["time"] >= window[0]) & (r["time"] <= window[1])].mean(axis=0) for r in runs]
+    q = np.mean(per, axis=0)
+    se = np.std(per, axis=0, ddof=1) / math.sqrt(len(per)) if len(per) > 1 else np.zeros_like(q)
+    fig, ax = plt.subplots(figsize=(6.5, 4))
+    ax.errorbar(1e3 * x, q, yerr=se, fmt="o", ms=3, color="k", label=f"slab means ({len(per)} samples)")
+    for which, colour in (("free", "tab:green"), ("anchored", "tab:purple")):
+        r = periodic[which]
+        ls = r["saturation_length"]
+        if r.get("curve"):
+            lo, hi = ls["bootstrap_lower"], ls["bootstrap_upper"]
+            interval = f" [{1e3 * lo:.0f}, {1e3 * hi:.0f}]" if lo is not None and hi is not None else " (no interval)"
+            ax.plot(1e3 * x, r["curve"], color=colour, label=f"{which}: L_s = {1e3 * ls['value']:.0f} mm{interval}")
+        else:
+            ax.plot([], [], " ", label=f"{which}: {r['status']}")
+    anchored = periodic["anchored"]
+    half = 0.5 * (x[-1] + x[0])
+    for k, (lo, hi) in enumerate(((0.0, half), (half, x[-1] + x[0]))):
+        qs = anchored[f"saturated_flux_{k + 1}"]["value"]
+        if qs is not None:
+            ax.hlines(qs, 1e3 * lo, 1e3 * hi, colors="grey", linestyles="--", lw=0.8,
+                      label="homogeneous Q_s (anchors)" if k == 0 else None)
+    ax.axvline(1e3 * half, color="grey", lw=0.5)
+    ax.set_xlabel(f"x [mm] (u*_1 = {point['shear_velocity_1']} m/s left, u*_2 = {point['shear_velocity_2']} m/s right)")
+    ax.set_ylabel("Q [kg/(m s)]")
+    ax.set_title(f"{point['label']}: the whole box under one L_s, window {window[0]}–{window[1]} s")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    save(fig, out)
+
+
 def main(folder):
     a = json.load(open(os.path.join(folder, "space.json")))
     window = a["window"]
@@ -138,6 +177,7 @@ def main(folder):
         flux_figure(point, runs, window, os.path.join(folder, f"space_flux_{point['label']}"))
         bed_figure(point, runs, window, d, os.path.join(folder, f"space_bed_{point['label']}"))
         map_figure(point, runs, d, os.path.join(folder, f"space_map_{point['label']}"))
+        box_figure(point, runs, window, os.path.join(folder, f"space_box_{point['label']}"))
 
 
 if __name__ == "__main__":

@@ -15,13 +15,6 @@ namespace saltation::analysis {
 namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-// sinh(a)/a for a = ℓ/(2 L_s): the slab average of exp(−ξ/L_s) over a slab centred at ξ,
-// relative to its value at the centre; its series below 1e-4 (where sinh(a)/a − 1 < 2e-9).
-double slab_average_factor(double slab_length, double length) {
-  const double a = 0.5 * slab_length / length;
-  return std::abs(a) < 1e-4 ? 1.0 + a * a / 6.0 : std::sinh(a) / a;
-}
-
 // The flux change along the stretch, model-free: mean of its last third minus mean of its
 // first third (thirds of the slabs, at least one slab each).
 double change_along(std::span<const double> flux) {
@@ -65,6 +58,11 @@ Fitted fit_mean(std::span<const double> distance, std::span<const double> flux, 
   return out;
 }
 }  // namespace
+
+double slab_average_factor(double slab_length, double length) {
+  const double a = 0.5 * slab_length / length;
+  return std::abs(a) < 1e-4 ? 1.0 + a * a / 6.0 : std::sinh(a) / a;
+}
 
 const char* to_string(SpatialFitStatus s) {
   switch (s) {

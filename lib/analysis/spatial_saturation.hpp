@@ -26,6 +26,10 @@
 
 namespace saltation::analysis {
 
+/// sinh(a)/a for a = ℓ/(2 L_s): the average of exp(−ξ/L_s) over a slab of length ℓ centred at ξ,
+/// relative to its value at the centre (its series below a = 1e-4, where sinh(a)/a − 1 < 2e-9).
+[[nodiscard]] double slab_average_factor(double slab_length, double length);
+
 /// Mean over the rows whose time lies in [begin, end] [s] of each column: one sample's
 /// quantity per slab over a quasi-steady window. Throws std::invalid_argument when rows and
 /// times disagree or no time lies in the window.

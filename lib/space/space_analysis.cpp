@@ -6,11 +6,14 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "analysis/estimate_json.hpp"
 #include "io/h5_file.hpp"
 #include "io/json_number.hpp"
+#include "analysis/periodic_relaxation.hpp"
+#include "space/homogeneous_reference.hpp"
 #include "space/reduced_sample.hpp"
 #include "space/slab_rows.hpp"
 
@@ -70,6 +73,71 @@ analysis::SpatialFit fit_behind(const StepSlabs& s, double box_length, double po
   }
   return analysis::fit_spatial_relaxation(d.distance, per_sample, options);
 }
+nlohmann::json interval_json(const analysis::PercentileInterval& p) {
+  return {{"bootstrap_lower", io::json_number(p.lower)},
+          {"bootstrap_median", io::json_number(p.median)},
+          {"bootstrap_upper", io::json_number(p.upper)}};
+}
+
+nlohmann::json reading_json(const analysis::PeriodicReading& r) {
+  nlohmann::json length = space_estimate(r.saturation_length);
+  length.update(interval_json(r.bootstrap_length));
+  return {{"status", r.ok ? "fitted" : "fit_failed"},
+          {"message", r.message},
+          {"saturated_flux_1", space_estimate(r.saturated_flux_1)},
+          {"saturated_flux_2", space_estimate(r.saturated_flux_2)},
+          {"saturation_length", length},
+          {"residual_std", io::json_number(r.residual_std)},
+          {"curve", r.curve}};
+}
+
+nlohmann::json reference_point_json(const HomogeneousPoint* p) {
+  if (p == nullptr) return nullptr;
+  return {{"shear_velocity", p->shear_velocity},
+          {"saturated_flux", analysis::estimate_json(p->saturated_flux)},  // fits.json's names
+          {"saturation_fit", p->saturation_fit}};
+}
+
+// The whole box under one L_s (analysis/periodic_relaxation.hpp): free, and anchored on the
+// homogeneous Q_s at both u* when a reference has them.
+nlohmann::json periodic_json(const StepSlabs& s, double box, double slab_length, const WindStep& w,
+                             const std::optional<HomogeneousReference>& reference, int replicates, std::uint64_t seed) {
+  analysis::PeriodicFitOptions o;
+  o.box = {.length = box, .step_up = 0.5 * box, .slab_length = slab_length};
+  o.bootstrap.replicates = replicates;
+  o.bootstrap.seed = seed;
+  const HomogeneousPoint* p1 = reference ? reference->at(w.shear_velocity_1) : nullptr;
+  const HomogeneousPoint* p2 = reference ? reference->at(w.shear_velocity_2) : nullptr;
+  std::string anchors = "no --homogeneous reference";
+  if (reference && (p1 == nullptr || p2 == nullptr))
+    anchors = fmt::format("{} has no u* = {} m/s", reference->file.string(),
+                          p1 == nullptr ? w.shear_velocity_1 : w.shear_velocity_2);
+  if (p1 != nullptr && p2 != nullptr) {
+    anchors.clear();
+    o.anchors = std::array<double, 2>{p1->saturated_flux.value, p2->saturated_flux.value};
+    o.anchors_lower = std::array<double, 2>{p1->saturated_flux.lower, p2->saturated_flux.lower};
+    o.anchors_upper = std::array<double, 2>{p1->saturated_flux.upper, p2->saturated_flux.upper};
+  }
+  const analysis::PeriodicFit f = analysis::fit_periodic_relaxation(s.x, s.flux, o);
+  nlohmann::json anchored = reading_json(f.anchored);
+  if (!anchors.empty()) anchored["message"] = anchors;
+  anchored["saturation_length"]["at_anchor_ends_small_step"] = io::json_number(f.anchored_length_small_step);
+  anchored["saturation_length"]["at_anchor_ends_large_step"] = io::json_number(f.anchored_length_large_step);
+  nlohmann::json local = nlohmann::json::array();
+  for (const auto& l : f.local) {
+    nlohmann::json j{{"stretch", l.stretch}, {"part", l.part}, {"saturation_length", io::json_number(l.value)}};
+    j.update(interval_json(l.bootstrap));
+    local.push_back(j);
+  }
+  nlohmann::json ref = nullptr;
+  if (reference)
+    ref = {{"file", reference->file.string()},
+           {"table", reference->table},
+           {"shear_velocity_1", reference_point_json(p1)},
+           {"shear_velocity_2", reference_point_json(p2)}};
+  return {{"message", f.message}, {"free", reading_json(f.free)}, {"anchored", anchored},
+          {"local", local},       {"reference", ref}};
+}
 }  // namespace
 
 SlabRecord read_slab_record(const std::filesystem::path& file, const std::string& selection) {
@@ -110,6 +178,7 @@ StepSlabs step_slabs(const std::vector<SlabRecord>& samples, double begin, doubl
 
 nlohmann::json analyse_space(const SpaceSpec& spec, const ensemble::SweepPlan& plan, std::uint64_t seed) {
   nlohmann::json points = nlohmann::json::array(), unfinished = nlohmann::json::array();
+  std::optional<HomogeneousReference> reference;
   for (std::size_t i = 0; i < plan.points.size(); ++i) {
     const auto& point = plan.points[i];
     const auto files = reduced_files(plan, point);
@@ -119,6 +188,9 @@ nlohmann::json analyse_space(const SpaceSpec& spec, const ensemble::SweepPlan& p
     }
     std::vector<SlabRecord> records;
     for (const auto& f : files) records.push_back(read_slab_record(f, spec.selection));
+    if (!spec.homogeneous.empty() && !reference)
+      reference = read_homogeneous_reference(spec.homogeneous, spec.selection,
+                                             io::H5File::open_read(files.front()).read_string("/provenance/config"));
     const StepSlabs s = step_slabs(records, spec.window_begin, spec.end_time);
     const double d = point.config.grains.sizes.mean_diameter;
     const double box = spec.box_length_diameters * d, half = 0.5 * box;
@@ -144,7 +216,8 @@ nlohmann::json analyse_space(const SpaceSpec& spec, const ensemble::SweepPlan& p
                       {"bed_height", s.mean_bed_height},
                       {"largest_bed_change", s.largest_bed_change},
                       {"largest_bed_change_diameters", s.largest_bed_change / d},
-                      {"fits", fits}});
+                      {"fits", fits},
+                      {"periodic", periodic_json(s, box, options.slab_length, w, reference, spec.replicates, seed)}});
   }
   return {{"format_version", 1},
           {"selection", spec.selection.empty() ? "above each slab's h" : spec.selection},
@@ -171,6 +244,17 @@ void write_space_csv(const std::filesystem::path& file, const nlohmann::json& a)
                          text(ls["bootstrap_upper"]), text(f["saturated_flux"]["value"]),
                          text(f["step_flux"]["value"]), p["largest_bed_change_diameters"].get<double>());
     }
+  for (const auto& p : a["points"])
+    for (const char* which : {"free", "anchored"}) {
+      if (!p.contains("periodic")) break;
+      const auto& r = p["periodic"][which];
+      const auto& ls = r["saturation_length"];
+      out << fmt::format("{},periodic_{},{},{},{},{},{},{},{},{},{},,{}\n", p["label"].get<std::string>(), which,
+                         p["shear_velocity_1"].get<double>(), p["shear_velocity_2"].get<double>(),
+                         r["status"].get<std::string>(), text(ls["value"]), text(ls["fit_ci_lower"]),
+                         text(ls["fit_ci_upper"]), text(ls["bootstrap_lower"]), text(ls["bootstrap_upper"]),
+                         text(r["saturated_flux_2"]["value"]), p["largest_bed_change_diameters"].get<double>());
+    }
   if (!out) throw std::runtime_error(fmt::format("{}: could not write", file.string()));
 }
 
@@ -190,6 +274,22 @@ std::string space_summary(const nlohmann::json& a) {
                          mm(ls["fit_ci_lower"]), mm(ls["fit_ci_upper"]), mm(ls["bootstrap_lower"]),
                          mm(ls["bootstrap_upper"]));
     }
+    if (!p.contains("periodic")) continue;
+    const auto& periodic = p["periodic"];
+    for (const char* which : {"free", "anchored"}) {
+      const auto& r = periodic[which];
+      const auto& ls = r["saturation_length"];
+      out += r["status"] == "fitted"
+                 ? fmt::format("  whole box, {}: L_s = {} mm (fit [{}, {}], bootstrap [{}, {}]); Q_s = {:.4g}, {:.4g} "
+                               "kg/(m s)\n", which, mm(ls["value"]), mm(ls["fit_ci_lower"]), mm(ls["fit_ci_upper"]),
+                               mm(ls["bootstrap_lower"]), mm(ls["bootstrap_upper"]),
+                               r["saturated_flux_1"]["value"].get<double>(), r["saturated_flux_2"]["value"].get<double>())
+                 : fmt::format("  whole box, {}: {}\n", which, r["message"].get<std::string>());
+    }
+    for (const auto& l : periodic["local"])
+      out += fmt::format("  local L_s, stretch {} {}: {} mm (bootstrap [{}, {}])\n", l["stretch"].get<std::string>(),
+                         l["part"].get<std::string>(), mm(l["saturation_length"]), mm(l["bootstrap_lower"]),
+                         mm(l["bootstrap_upper"]));
   }
   return out;
 }

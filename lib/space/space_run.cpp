@@ -10,6 +10,7 @@
 #include "ensemble/sweep.hpp"
 #include "sim/bed_preparation.hpp"
 #include "sim/run_files.hpp"
+#include "space/homogeneous_reference.hpp"
 #include "space/reduced_sample.hpp"
 #include "space/space_analysis.hpp"
 #include "study/study_record.hpp"
@@ -85,6 +86,10 @@ SpaceRunResult run_space(const SpaceSpec& spec, const sim::SimulationConfig& bas
     if (std::none_of(spec.steps.begin(), spec.steps.end(), [&](const WindStep& w) { return step_label(w) == label; }))
       throw std::invalid_argument(fmt::format("--only {}: not one of the --step pairs", label));
   const ensemble::SweepPlan plan = space_plan(spec, base, folder);
+  // A reference of another model is refused before anything runs, not after the samples.
+  if (!spec.homogeneous.empty())
+    (void)read_homogeneous_reference(spec.homogeneous, spec.selection,
+                                     options.provenance_of(plan.points.front().config).config_toml);
   SpaceRunResult result;
   // A sample is finished when its reduced file exists, whether or not its run file is still
   // here (reduced_sample.hpp). Rank 0 checks the folder, reduces the finished run files that

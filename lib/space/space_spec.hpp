@@ -32,6 +32,10 @@ struct SpaceSpec {
   /// suffix of the run files ("above_2d", "faster_0.1mps"; model.md §8.1).
   std::string selection;
   int replicates = 1000;       ///< bootstrap replicates of every interval [-]
+  /// A `saltation reproduce` folder of the same model (homogeneous_reference.hpp): its Q_s at
+  /// the pairs' u* anchor the whole-box fit, and its time-fit L_s is reported beside the
+  /// spatial ones. Empty: no anchored fit. An analysis input: not part of the folder's identity.
+  std::filesystem::path homogeneous;
 };
 
 /// Every problem of `spec` with `base`, each naming the option and its allowed range.

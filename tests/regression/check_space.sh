@@ -30,7 +30,7 @@ snapshot() { (cd "$1" && find . -type f -print0 | LC_ALL=C sort -z | xargs -0 sh
 
 "$bin" space --out whole "${two[@]}" --json > whole.json 2> whole.log || { cat whole.log; exit 1; }
 for f in space.json space.csv space-record.json bed.h5 space_flux_step_0.80_1.20.png space_bed_step_0.80_1.20.pdf \
-         space_map_step_0.80_1.20.png runs/step_0.80_1.20/sample_00.h5 runs/step_0.80_1.20/sample_01.h5 \
+         space_map_step_0.80_1.20.png space_box_step_0.80_1.20.png runs/step_0.80_1.20/sample_00.h5 runs/step_0.80_1.20/sample_01.h5 \
          reduced/step_0.80_1.20/sample_00.h5 reduced/step_0.80_1.20/sample_01.h5; do
   [[ -s whole/$f ]] || { echo "missing or empty: whole/$f"; exit 1; }
 done
@@ -107,6 +107,47 @@ status=0; "$bin" space --out reduced_only "${two[@]}" --no-plots > reduced_other
 [[ $status -eq 1 ]] && grep -q "reduced/step_0.80_1.20/sample_01.h5" reduced_other.log && grep -q "shear_velocity_2" reduced_other.log \
   || { echo "a reduced file of another configuration: status $status"; cat reduced_other.log; exit 1; }
 echo "space: the reduced files alone finish the folder, with the same analysis; a kill's unreduced run is reduced; another configuration's is refused"
+
+# --homogeneous: a reproduce folder's fits.json anchors the whole-box fit. The reference here is
+# a fixture with this run's own configuration (the long box's keys differ by construction) and
+# Q_s of its choosing; one with another model (contact.restitution) is refused before anything
+# runs, naming the key, and no folder is made.
+mkdir reference
+/usr/bin/python3 - whole reference <<'PY3'
+import json, sys
+import h5py
+whole, ref = sys.argv[1:3]
+with h5py.File(f"{whole}/reduced/step_0.80_1.20/sample_00.h5", "r") as h:
+    config = h["provenance/config"][()].decode().replace("length_x_diameters = 400.0", "length_x_diameters = 50.0")
+a = json.load(open(f"{whole}/space.json"))
+q = a["points"][0]["flux"]
+point = lambda u, qs: {"shear_velocity": u, "Q_s": {"value": qs, "se": 0.01 * qs, "ci_low": 0.98 * qs, "ci_high": 1.02 * qs},
+                       "saturation_fit": {"L_s": {"value": 0.05}}}
+fits = {"config": config, "tables": [{"selection": "solid_fraction",
+        "points": [point(0.8, 0.9 * sum(q[:8]) / 8), point(1.2, 1.1 * sum(q[8:]) / 8)]}]}
+json.dump(fits, open(f"{ref}/fits.json", "w"))
+assert a["points"][0]["periodic"]["anchored"]["message"] == "no --homogeneous reference", a["points"][0]["periodic"]
+PY3
+cp -r whole anchored && rm anchored/space.json
+"$bin" space --out anchored "${two[@]}" --no-plots --homogeneous reference --json > anchored.json 2> anchored.log \
+  || { cat anchored.log; exit 1; }
+/usr/bin/python3 - anchored.json reference/fits.json <<'PY4'
+import json, sys
+a, fits = (json.load(open(f)) for f in sys.argv[1:3])
+p = a["points"][0]["periodic"]
+assert p["reference"]["table"] == "solid_fraction" and p["reference"]["file"].endswith("reference/fits.json"), p["reference"]
+want = [pt["Q_s"]["value"] for pt in fits["tables"][0]["points"]]
+got = [p["anchored"]["saturated_flux_1"]["value"], p["anchored"]["saturated_flux_2"]["value"]]
+assert got == want, (got, want)
+assert p["reference"]["shear_velocity_2"]["saturation_fit"]["L_s"]["value"] == 0.05, p["reference"]
+assert p["anchored"]["message"] != "no --homogeneous reference" and len(p["local"]) == 4, p
+print("space: --homogeneous anchors the whole-box fit at", got, "->", p["anchored"]["status"], p["anchored"]["message"])
+PY4
+sed -i 's/restitution = 0.65/restitution = 0.8/' reference/fits.json
+status=0; "$bin" space --out other_model "${two[@]}" --homogeneous reference > other_model.log 2>&1 || status=$?
+[[ $status -eq 1 && ! -e other_model ]] && grep -q "contact.restitution" other_model.log \
+  || { echo "a reference of another model: status $status"; cat other_model.log; exit 1; }
+echo "space: a reference of another model is refused before anything runs"
 
 # Refusals: nothing written, the folder as it was.
 before=$(snapshot whole)

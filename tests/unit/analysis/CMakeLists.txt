@@ -1,6 +1,6 @@
 saltation_add_unit_test(test_analysis SOURCES test_nonlinear_fit.cpp test_saturation_fit.cpp test_saturation_from_above.cpp test_threshold_fits.cpp test_transport_sustained.cpp test_plateau_sweep.cpp test_transport_input.cpp test_point_fit.cpp
                         test_bootstrap_threads.cpp test_relaxation.cpp test_saturation_alternatives.cpp test_production_base.cpp
-                        test_spatial_saturation.cpp test_estimate_json.cpp test_point_fit_report.cpp
+                        test_spatial_saturation.cpp test_periodic_relaxation.cpp test_estimate_json.cpp test_point_fit_report.cpp
                         DEPS saltation::analysis Threads::Threads fmt::fmt)
 target_compile_definitions(test_analysis PRIVATE
                            SALTATION_ANALYSIS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -55,3 +55,28 @@ TEST(SpaceSummary, EachPairAndFitWithLsInMillimetresAndDashesForNull) {
             "  step up 0.8 -> 1.2 m/s: converged; L_s = 123.4 mm (fit [100.0, 150.0], bootstrap [-, -])\n"
             "  step down 1.2 -> 0.8 m/s: fit_failed; L_s = - mm (fit [-, -], bootstrap [-, -])\n");
 }
+
+// The whole-box readings: a fitted one with its Q_s, a failed one by its message, and the
+// local readings per stretch half.
+TEST(SpaceSummary, TheWholeBoxReadingsAndTheLocalOnes) {
+  const nlohmann::json fitted{{"status", "fitted"},
+                              {"saturation_length",
+                               {{"value", 0.5641}, {"fit_ci_lower", 0.52}, {"fit_ci_upper", 0.61},
+                                {"bootstrap_lower", 0.5}, {"bootstrap_upper", nullptr}}},
+                              {"saturated_flux_1", {{"value", 0.0883}}},
+                              {"saturated_flux_2", {{"value", 0.1655}}}};
+  const nlohmann::json failed{{"status", "fit_failed"}, {"message", "no curvature"}};
+  const nlohmann::json local{{"stretch", "2"}, {"part", "first_half"}, {"saturation_length", 0.61},
+                             {"bootstrap_lower", 0.55}, {"bootstrap_upper", 0.7}};
+  const nlohmann::json a{
+      {"points",
+       {{{"label", "step_1.00_1.20"}, {"shear_velocity_1", 1.0}, {"shear_velocity_2", 1.2}, {"samples", 8},
+         {"largest_bed_change_diameters", 0.5}, {"fits", nlohmann::json::array()},
+         {"periodic", {{"free", failed}, {"anchored", fitted}, {"local", {local}}}}}}}};
+  EXPECT_EQ(saltation::space::space_summary(a),
+            "step_1.00_1.20 (u*_1 = 1 m/s, u*_2 = 1.2 m/s, 8 samples; largest bed change 0.50 d)\n"
+            "  whole box, free: no curvature\n"
+            "  whole box, anchored: L_s = 564.1 mm (fit [520.0, 610.0], bootstrap [500.0, -]); Q_s = 0.0883, 0.1655 "
+            "kg/(m s)\n"
+            "  local L_s, stretch 2 first_half: 610.0 mm (bootstrap [550.0, 700.0])\n");
+}
