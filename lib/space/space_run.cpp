@@ -29,8 +29,9 @@ nlohmann::json read_json(const std::filesystem::path& file) {
 // Rank 0, before anything is written: the record and every reusable file must be this
 // configuration's; then the record is (re)written.
 std::optional<reproduction::MovedAside> claim_folder(const SpaceSpec& spec, const sim::SimulationConfig& base,
-                                                     const ensemble::SweepPlan& plan, const std::filesystem::path& folder,
-                                                     const SpaceRunOptions& options) {
+                                                     const ensemble::SweepPlan& plan,
+                                                     const std::vector<ensemble::Job>& planned,
+                                                     const std::filesystem::path& folder, const SpaceRunOptions& options) {
   const std::string bed_toml = options.provenance_of(bed_config(spec, base)).config_toml;
   const sim::ResultsIdentity wanted =
       space_identity(spec, options.provenance_of(plan.points.front().config).config_toml);
@@ -43,7 +44,7 @@ std::optional<reproduction::MovedAside> claim_folder(const SpaceSpec& spec, cons
     conflict = e.what();
   }
   std::vector<std::string> files = ensemble::sweep_conflicts(plan, options.provenance_of);
-  for (const auto& job : ensemble::planned_jobs(plan, options.provenance_of))
+  for (const auto& job : planned)
     if (const auto r = reduced_file(job.output); std::filesystem::exists(r))
       if (auto c = sim::file_config_conflict(r, job.provenance.config_toml); !c.empty()) files.push_back(std::move(c));
   if (std::filesystem::exists(folder / "bed.h5"))
@@ -97,7 +98,7 @@ SpaceRunResult run_space(const SpaceSpec& spec, const sim::SimulationConfig& bas
   const std::vector<ensemble::Job> planned = ensemble::planned_jobs(plan, options.provenance_of);
   std::string finished(planned.size(), '0');
   if (comm.rank() == 0) {
-    result.moved_aside = claim_folder(spec, base, plan, folder, options);
+    result.moved_aside = claim_folder(spec, base, plan, planned, folder, options);
     for (std::size_t k = 0; k < planned.size(); ++k) {
       const auto& run_file = planned[k].output;
       if (!std::filesystem::exists(reduced_file(run_file)) && std::filesystem::exists(run_file)) reduce(spec, run_file);
