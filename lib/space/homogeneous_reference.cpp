@@ -67,8 +67,14 @@ HomogeneousReference read_homogeneous_reference(const std::filesystem::path& fol
   for (const auto& p : (*table)["points"]) {
     HomogeneousPoint h;
     h.shear_velocity = p.at("shear_velocity").get<double>();
-    const auto& q = p.at("Q_s");
-    h.saturated_flux = {number(q, "value"), number(q, "se"), number(q, "ci_low"), number(q, "ci_high")};
+    const auto estimate = [&](const char* key) {
+      const auto& q = p.value(key, nlohmann::json::object());
+      return analysis::Estimate{number(q, "value"), number(q, "se"), number(q, "ci_low"), number(q, "ci_high")};
+    };
+    if (!p.contains("Q_s")) throw std::runtime_error(fmt::format("{}: a point of \"{}\" without Q_s", r.file.string(), r.table));
+    h.saturated_flux = estimate("Q_s");
+    h.saturated_mass = estimate("M_s");
+    h.saturated_velocity = estimate("V_s");
     h.saturation_fit = p.value("saturation_fit", nlohmann::json::object());
     r.points.push_back(std::move(h));
   }

@@ -28,6 +28,8 @@ namespace saltation::space {
 struct HomogeneousPoint {
   double shear_velocity = 0.0;  ///< [m/s]
   analysis::Estimate saturated_flux;  ///< Q_s [kg/(m s)] with fits.json's ci_low/ci_high
+  analysis::Estimate saturated_mass;  ///< M_s [kg/m²]
+  analysis::Estimate saturated_velocity;  ///< V_s [m/s]
   nlohmann::json saturation_fit;      ///< fits.json's saturation_fit (L_s, window, bootstrap), as it is
 };
 

@@ -8,6 +8,7 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <tuple>
 
 #include "analysis/estimate_json.hpp"
 #include "io/h5_file.hpp"
@@ -16,6 +17,7 @@
 #include "space/homogeneous_reference.hpp"
 #include "space/reduced_sample.hpp"
 #include "space/slab_rows.hpp"
+#include "space/stretch_state.hpp"
 
 namespace saltation::space {
 
@@ -95,6 +97,8 @@ nlohmann::json reference_point_json(const HomogeneousPoint* p) {
   if (p == nullptr) return nullptr;
   return {{"shear_velocity", p->shear_velocity},
           {"saturated_flux", analysis::estimate_json(p->saturated_flux)},  // fits.json's names
+          {"saturated_mass", analysis::estimate_json(p->saturated_mass)},
+          {"saturated_velocity", analysis::estimate_json(p->saturated_velocity)},
           {"saturation_fit", p->saturation_fit}};
 }
 
@@ -137,6 +141,29 @@ nlohmann::json periodic_json(const StepSlabs& s, double box, double slab_length,
            {"shear_velocity_2", reference_point_json(p2)}};
   return {{"message", f.message}, {"free", reading_json(f.free)}, {"anchored", anchored},
           {"local", local},       {"reference", ref}};
+}
+nlohmann::json mean_json(const SampleMean& m) {
+  return {{"mean", io::json_number(m.mean)}, {"standard_error", io::json_number(m.standard_error)}};
+}
+
+// Q, M and V per stretch beside the homogeneous values at its u*, and the window's drift.
+nlohmann::json state_json(const std::vector<SlabRecord>& records, const SpaceSpec& spec, double box, const WindStep& w,
+                          const std::optional<HomogeneousReference>& reference) {
+  nlohmann::json stretches = nlohmann::json::array();
+  const double half = 0.5 * box;
+  for (const auto& [begin, end, u] : {std::tuple{0.0, half, w.shear_velocity_1}, std::tuple{half, box, w.shear_velocity_2}}) {
+    const StretchState st = stretch_state(records, spec.window_begin, spec.end_time, begin, end);
+    stretches.push_back({{"begin", begin},
+                         {"end", end},
+                         {"shear_velocity", u},
+                         {"flux", mean_json(st.flux)},
+                         {"mass", mean_json(st.mass)},
+                         {"velocity", mean_json(st.velocity)},
+                         {"homogeneous", reference_point_json(reference ? reference->at(u) : nullptr)}});
+  }
+  const WindowDrift d = window_drift(records, spec.window_begin, spec.end_time);
+  return {{"stretches", stretches},
+          {"window_drift", {{"flux", mean_json(d.flux)}, {"mass", mean_json(d.mass)}, {"velocity", mean_json(d.velocity)}}}};
 }
 }  // namespace
 
@@ -217,7 +244,8 @@ nlohmann::json analyse_space(const SpaceSpec& spec, const ensemble::SweepPlan& p
                       {"largest_bed_change", s.largest_bed_change},
                       {"largest_bed_change_diameters", s.largest_bed_change / d},
                       {"fits", fits},
-                      {"periodic", periodic_json(s, box, options.slab_length, w, reference, spec.replicates, seed)}});
+                      {"periodic", periodic_json(s, box, options.slab_length, w, reference, spec.replicates, seed)},
+                      {"state", state_json(records, spec, box, w, reference)}});
   }
   return {{"format_version", 1},
           {"selection", spec.selection.empty() ? "above each slab's h" : spec.selection},
@@ -285,6 +313,21 @@ std::string space_summary(const nlohmann::json& a) {
                                mm(ls["bootstrap_lower"]), mm(ls["bootstrap_upper"]),
                                r["saturated_flux_1"]["value"].get<double>(), r["saturated_flux_2"]["value"].get<double>())
                  : fmt::format("  whole box, {}: {}\n", which, r["message"].get<std::string>());
+    }
+    if (p.contains("state")) {
+      const auto value = [](const nlohmann::json& v) { return v.is_null() ? std::string("-") : fmt::format("{:.4g}", v.get<double>()); };
+      for (const auto& st : p["state"]["stretches"]) {
+        const auto& h = st["homogeneous"];
+        out += fmt::format("  stretch u* = {} m/s: Q = {} kg/(m s), M = {} kg/m², V = {} m/s", st["shear_velocity"].get<double>(),
+                           value(st["flux"]["mean"]), value(st["mass"]["mean"]), value(st["velocity"]["mean"]));
+        out += h.is_null() ? std::string("\n")
+                           : fmt::format(" (homogeneous: {}, {}, {})\n", value(h["saturated_flux"]["value"]),
+                                         value(h["saturated_mass"]["value"]), value(h["saturated_velocity"]["value"]));
+      }
+      const auto& d = p["state"]["window_drift"];
+      out += fmt::format("  window drift (second half - first): Q {} ± {}, M {} ± {}, V {} ± {}\n", value(d["flux"]["mean"]),
+                         value(d["flux"]["standard_error"]), value(d["mass"]["mean"]), value(d["mass"]["standard_error"]),
+                         value(d["velocity"]["mean"]), value(d["velocity"]["standard_error"]));
     }
     for (const auto& l : periodic["local"])
       out += fmt::format("  local L_s, stretch {} {}: {} mm (bootstrap [{}, {}])\n", l["stretch"].get<std::string>(),

@@ -141,6 +141,11 @@ got = [p["anchored"]["saturated_flux_1"]["value"], p["anchored"]["saturated_flux
 assert got == want, (got, want)
 assert p["reference"]["shear_velocity_2"]["saturation_fit"]["L_s"]["value"] == 0.05, p["reference"]
 assert p["anchored"]["message"] != "no --homogeneous reference" and len(p["local"]) == 4, p
+st = a["points"][0]["state"]
+assert [s["shear_velocity"] for s in st["stretches"]] == [0.8, 1.2], st
+assert st["stretches"][1]["homogeneous"]["saturated_flux"]["value"] == want[1], st["stretches"][1]
+assert all(s["flux"]["mean"] > 0 and s["mass"]["mean"] > 0 for s in st["stretches"]), st
+assert set(st["window_drift"]) == {"flux", "mass", "velocity"}, st["window_drift"]
 print("space: --homogeneous anchors the whole-box fit at", got, "->", p["anchored"]["status"], p["anchored"]["message"])
 PY4
 sed -i 's/restitution = 0.65/restitution = 0.8/' reference/fits.json

@@ -72,11 +72,25 @@ TEST(SpaceSummary, TheWholeBoxReadingsAndTheLocalOnes) {
       {"points",
        {{{"label", "step_1.00_1.20"}, {"shear_velocity_1", 1.0}, {"shear_velocity_2", 1.2}, {"samples", 8},
          {"largest_bed_change_diameters", 0.5}, {"fits", nlohmann::json::array()},
-         {"periodic", {{"free", failed}, {"anchored", fitted}, {"local", {local}}}}}}}};
+         {"periodic", {{"free", failed}, {"anchored", fitted}, {"local", {local}}}},
+         {"state",
+          {{"stretches",
+            {{{"shear_velocity", 1.0}, {"flux", {{"mean", 0.1266}}}, {"mass", {{"mean", 0.1781}}},
+              {"velocity", {{"mean", 0.7108}}},
+              {"homogeneous",
+               {{"saturated_flux", {{"value", 0.0883}}}, {"saturated_mass", {{"value", 0.1885}}},
+                {"saturated_velocity", {{"value", 0.4683}}}}}}}},
+           {"window_drift",
+            {{"flux", {{"mean", -0.0004}, {"standard_error", 0.0003}}},
+             {"mass", {{"mean", -0.002}, {"standard_error", nullptr}}},
+             {"velocity", {{"mean", 0.01}, {"standard_error", 0.004}}}}}}}}}}};
   EXPECT_EQ(saltation::space::space_summary(a),
             "step_1.00_1.20 (u*_1 = 1 m/s, u*_2 = 1.2 m/s, 8 samples; largest bed change 0.50 d)\n"
             "  whole box, free: no curvature\n"
             "  whole box, anchored: L_s = 564.1 mm (fit [520.0, 610.0], bootstrap [500.0, -]); Q_s = 0.0883, 0.1655 "
             "kg/(m s)\n"
+            "  stretch u* = 1 m/s: Q = 0.1266 kg/(m s), M = 0.1781 kg/m², V = 0.7108 m/s (homogeneous: 0.0883, "
+            "0.1885, 0.4683)\n"
+            "  window drift (second half - first): Q -0.0004 ± 0.0003, M -0.002 ± -, V 0.01 ± 0.004\n"
             "  local L_s, stretch 2 first_half: 610.0 mm (bootstrap [550.0, 700.0])\n");
 }
