@@ -102,6 +102,9 @@ void register_space(CLI::App& parent) {
   cmd->add_option("--homogeneous", args->spec.homogeneous,
                   "A reproduce folder of the same model: its Q_s anchor the whole-box fit, its time-fit L_s is "
                   "reported beside the spatial ones");
+  cmd->add_option("--step-reference", args->spec.step_reference,
+                  "A reproduce folder of the same model with step responses: its step u*_1 -> u*_2 in time is "
+                  "reported beside the spatial readings");
   cmd->add_option("--replicates", args->spec.replicates, "Bootstrap replicates of every interval")->capture_default_str();
   cmd->add_option("--only", args->only, "Run only these pairs now (labels step_U1_U2); the analysis waits for all")
       ->delimiter(',');

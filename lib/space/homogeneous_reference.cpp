@@ -37,6 +37,12 @@ const HomogeneousPoint* HomogeneousReference::at(double shear_velocity) const {
   return nullptr;
 }
 
+const HomogeneousPoint* HomogeneousReference::step(double from, double shear_velocity) const {
+  for (const auto& p : steps)
+    if (std::abs(p.shear_velocity - shear_velocity) < 1e-9 && std::abs(p.from_shear_velocity - from) < 1e-9) return &p;
+  return nullptr;
+}
+
 HomogeneousReference read_homogeneous_reference(const std::filesystem::path& folder, const std::string& selection,
                                                 const std::string& space_config_toml) {
   HomogeneousReference r;
@@ -64,7 +70,7 @@ HomogeneousReference read_homogeneous_reference(const std::filesystem::path& fol
   if (table == nullptr)
     throw std::runtime_error(fmt::format("{}: no table of the selection \"{}\" (it has: {})", r.file.string(), r.table,
                                          fmt::join(names, ", ")));
-  for (const auto& p : (*table)["points"]) {
+  const auto read_point = [&](const nlohmann::json& p) {
     HomogeneousPoint h;
     h.shear_velocity = p.at("shear_velocity").get<double>();
     const auto estimate = [&](const char* key) {
@@ -76,8 +82,12 @@ HomogeneousReference read_homogeneous_reference(const std::filesystem::path& fol
     h.saturated_mass = estimate("M_s");
     h.saturated_velocity = estimate("V_s");
     h.saturation_fit = p.value("saturation_fit", nlohmann::json::object());
-    r.points.push_back(std::move(h));
-  }
+    h.from_shear_velocity = number(p, "from_shear_velocity");
+    return h;
+  };
+  for (const auto& p : (*table)["points"]) r.points.push_back(read_point(p));
+  if (table->contains("step_response") && (*table)["step_response"].is_array())
+    for (const auto& p : (*table)["step_response"]) r.steps.push_back(read_point(p));
   std::vector<std::string> differences;
   for (const auto& d : sim::config_differences(fits["config"].get<std::string>(), space_config_toml))
     if (!differs_by_construction(d.key)) differences.push_back(fmt::format("{} = {} (this run: {})", d.key, d.found, d.wanted));

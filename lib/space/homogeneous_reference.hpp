@@ -2,9 +2,11 @@
 // The homogeneous runs a space experiment is compared with (issue 30): a reproduction
 // folder's fits.json, read for its saturated flux Q_s (the anchors of the periodic fit,
 // analysis/periodic_relaxation.hpp) and its time-fit L_s at the space pairs' u*, under the
-// counting the space analysis uses. Nothing is mixed silently: its configuration is compared
+// counting the space analysis uses, and the step responses it holds (a `reproduce` with step
+// targets: the same step as the space box's, in time). Nothing is mixed silently: its configuration is compared
 // with the space run's, key by key, except the keys a long box changes by construction.
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -27,6 +29,8 @@ namespace saltation::space {
 
 struct HomogeneousPoint {
   double shear_velocity = 0.0;  ///< [m/s]
+  /// A step response's start: the saturated state it steps from [m/s]; NaN for a launch
+  double from_shear_velocity = std::numeric_limits<double>::quiet_NaN();
   analysis::Estimate saturated_flux;  ///< Q_s [kg/(m s)] with fits.json's ci_low/ci_high
   analysis::Estimate saturated_mass;  ///< M_s [kg/m²]
   analysis::Estimate saturated_velocity;  ///< V_s [m/s]
@@ -36,8 +40,11 @@ struct HomogeneousPoint {
 struct HomogeneousReference {
   std::filesystem::path file;  ///< <folder>/fits.json
   std::string table;
-  std::vector<HomogeneousPoint> points;
+  std::vector<HomogeneousPoint> points;  ///< the launches from rest (the table's points)
+  std::vector<HomogeneousPoint> steps;   ///< its step responses (the table's step_response), if any
   [[nodiscard]] const HomogeneousPoint* at(double shear_velocity) const;
+  /// The step response to `shear_velocity` from `from`, or nullptr.
+  [[nodiscard]] const HomogeneousPoint* step(double from, double shear_velocity) const;
 };
 
 /// Reads `folder`/fits.json. Throws std::runtime_error naming the file and what is missing (no

@@ -105,7 +105,9 @@ nlohmann::json reference_point_json(const HomogeneousPoint* p) {
 // The whole box under one L_s (analysis/periodic_relaxation.hpp): free, and anchored on the
 // homogeneous Q_s at both u* when a reference has them.
 nlohmann::json periodic_json(const StepSlabs& s, double box, double slab_length, const WindStep& w,
-                             const std::optional<HomogeneousReference>& reference, int replicates, std::uint64_t seed) {
+                             const std::optional<HomogeneousReference>& reference,
+                             const std::optional<HomogeneousReference>& step_reference, int replicates,
+                             std::uint64_t seed) {
   analysis::PeriodicFitOptions o;
   o.box = {.length = box, .step_up = 0.5 * box, .slab_length = slab_length};
   o.bootstrap.replicates = replicates;
@@ -133,14 +135,19 @@ nlohmann::json periodic_json(const StepSlabs& s, double box, double slab_length,
     j.update(interval_json(l.bootstrap));
     local.push_back(j);
   }
-  nlohmann::json ref = nullptr;
+  nlohmann::json ref = nullptr, step = nullptr;
   if (reference)
     ref = {{"file", reference->file.string()},
            {"table", reference->table},
            {"shear_velocity_1", reference_point_json(p1)},
            {"shear_velocity_2", reference_point_json(p2)}};
+  if (step_reference) {
+    const HomogeneousPoint* p = step_reference->step(w.shear_velocity_1, w.shear_velocity_2);
+    step = {{"file", step_reference->file.string()}, {"table", step_reference->table}, {"step", reference_point_json(p)}};
+    if (p != nullptr) step["step"]["from_shear_velocity"] = p->from_shear_velocity;
+  }
   return {{"message", f.message}, {"free", reading_json(f.free)}, {"anchored", anchored},
-          {"local", local},       {"reference", ref}};
+          {"local", local},       {"reference", ref},           {"step_reference", step}};
 }
 nlohmann::json mean_json(const SampleMean& m) {
   return {{"mean", io::json_number(m.mean)}, {"standard_error", io::json_number(m.standard_error)}};
@@ -205,7 +212,7 @@ StepSlabs step_slabs(const std::vector<SlabRecord>& samples, double begin, doubl
 
 nlohmann::json analyse_space(const SpaceSpec& spec, const ensemble::SweepPlan& plan, std::uint64_t seed) {
   nlohmann::json points = nlohmann::json::array(), unfinished = nlohmann::json::array();
-  std::optional<HomogeneousReference> reference;
+  std::optional<HomogeneousReference> reference, step_reference;
   for (std::size_t i = 0; i < plan.points.size(); ++i) {
     const auto& point = plan.points[i];
     const auto files = reduced_files(plan, point);
@@ -215,9 +222,13 @@ nlohmann::json analyse_space(const SpaceSpec& spec, const ensemble::SweepPlan& p
     }
     std::vector<SlabRecord> records;
     for (const auto& f : files) records.push_back(read_slab_record(f, spec.selection));
-    if (!spec.homogeneous.empty() && !reference)
-      reference = read_homogeneous_reference(spec.homogeneous, spec.selection,
-                                             io::H5File::open_read(files.front()).read_string("/provenance/config"));
+    const auto read_reference = [&](const std::filesystem::path& folder, std::optional<HomogeneousReference>& into) {
+      if (!folder.empty() && !into)
+        into = read_homogeneous_reference(folder, spec.selection,
+                                          io::H5File::open_read(files.front()).read_string("/provenance/config"));
+    };
+    read_reference(spec.homogeneous, reference);
+    read_reference(spec.step_reference, step_reference);
     const StepSlabs s = step_slabs(records, spec.window_begin, spec.end_time);
     const double d = point.config.grains.sizes.mean_diameter;
     const double box = spec.box_length_diameters * d, half = 0.5 * box;
@@ -244,7 +255,8 @@ nlohmann::json analyse_space(const SpaceSpec& spec, const ensemble::SweepPlan& p
                       {"largest_bed_change", s.largest_bed_change},
                       {"largest_bed_change_diameters", s.largest_bed_change / d},
                       {"fits", fits},
-                      {"periodic", periodic_json(s, box, options.slab_length, w, reference, spec.replicates, seed)},
+                      {"periodic", periodic_json(s, box, options.slab_length, w, reference, step_reference,
+                                                 spec.replicates, seed)},
                       {"state", state_json(records, spec, box, w, reference)}});
   }
   return {{"format_version", 1},
@@ -329,6 +341,19 @@ std::string space_summary(const nlohmann::json& a) {
                          value(d["flux"]["standard_error"]), value(d["mass"]["mean"]), value(d["mass"]["standard_error"]),
                          value(d["velocity"]["mean"]), value(d["velocity"]["standard_error"]));
     }
+    // The time fits beside them: the launch's L_s at u*_2 and the step's u*_1 -> u*_2.
+    const auto time_fit = [&](const nlohmann::json& point, const char* what) {
+      if (point.is_null()) return;
+      const auto& fit = point["saturation_fit"];
+      const auto& boot = fit.value("bootstrap", nlohmann::json::object());
+      out += fmt::format("  time fit, {}: L_s = {} mm (bootstrap [{}, {}])\n", what,
+                         mm(fit.value("L_s", nlohmann::json::object()).value("value", nlohmann::json())),
+                         mm(boot.value("low", nlohmann::json())), mm(boot.value("high", nlohmann::json())));
+    };
+    if (periodic.contains("reference") && !periodic["reference"].is_null())
+      time_fit(periodic["reference"]["shear_velocity_2"], "launch from rest at u*_2");
+    if (periodic.contains("step_reference") && !periodic["step_reference"].is_null())
+      time_fit(periodic["step_reference"]["step"], "step u*_1 -> u*_2");
     for (const auto& l : periodic["local"])
       out += fmt::format("  local L_s, stretch {} {}: {} mm (bootstrap [{}, {}])\n", l["stretch"].get<std::string>(),
                          l["part"].get<std::string>(), mm(l["saturation_length"]), mm(l["bootstrap_lower"]),

@@ -88,9 +88,10 @@ SpaceRunResult run_space(const SpaceSpec& spec, const sim::SimulationConfig& bas
       throw std::invalid_argument(fmt::format("--only {}: not one of the --step pairs", label));
   const ensemble::SweepPlan plan = space_plan(spec, base, folder);
   // A reference of another model is refused before anything runs, not after the samples.
-  if (!spec.homogeneous.empty())
-    (void)read_homogeneous_reference(spec.homogeneous, spec.selection,
-                                     options.provenance_of(plan.points.front().config).config_toml);
+  for (const auto& folder_of_reference : {spec.homogeneous, spec.step_reference})
+    if (!folder_of_reference.empty())
+      (void)read_homogeneous_reference(folder_of_reference, spec.selection,
+                                       options.provenance_of(plan.points.front().config).config_toml);
   SpaceRunResult result;
   // A sample is finished when its reduced file exists, whether or not its run file is still
   // here (reduced_sample.hpp). Rank 0 checks the folder, reduces the finished run files that

@@ -36,6 +36,9 @@ struct SpaceSpec {
   /// the pairs' u* anchor the whole-box fit, and its time-fit L_s is reported beside the
   /// spatial ones. Empty: no anchored fit. An analysis input: not part of the folder's identity.
   std::filesystem::path homogeneous;
+  /// A `saltation reproduce` folder of the same model with step responses (--step-targets):
+  /// its step from u*_1 to u*_2, in time, is reported beside the spatial readings. Empty: none.
+  std::filesystem::path step_reference;
 };
 
 /// Every problem of `spec` with `base`, each naming the option and its allowed range.

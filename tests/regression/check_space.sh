@@ -108,7 +108,8 @@ status=0; "$bin" space --out reduced_only "${two[@]}" --no-plots > reduced_other
   || { echo "a reduced file of another configuration: status $status"; cat reduced_other.log; exit 1; }
 echo "space: the reduced files alone finish the folder, with the same analysis; a kill's unreduced run is reduced; another configuration's is refused"
 
-# --homogeneous: a reproduce folder's fits.json anchors the whole-box fit. The reference here is
+# --homogeneous: a reproduce folder's fits.json anchors the whole-box fit, and --step-reference
+# gives its step response u*_1 -> u*_2 (here the same fixture for both). The reference here is
 # a fixture with this run's own configuration (the long box's keys differ by construction) and
 # Q_s of its choosing; one with another model (contact.restitution) is refused before anything
 # runs, naming the key, and no folder is made.
@@ -123,13 +124,15 @@ a = json.load(open(f"{whole}/space.json"))
 q = a["points"][0]["flux"]
 point = lambda u, qs: {"shear_velocity": u, "Q_s": {"value": qs, "se": 0.01 * qs, "ci_low": 0.98 * qs, "ci_high": 1.02 * qs},
                        "saturation_fit": {"L_s": {"value": 0.05}}}
+step = dict(point(1.2, 1.1 * sum(q[8:]) / 8), from_shear_velocity=0.8)
 fits = {"config": config, "tables": [{"selection": "solid_fraction",
-        "points": [point(0.8, 0.9 * sum(q[:8]) / 8), point(1.2, 1.1 * sum(q[8:]) / 8)]}]}
+        "points": [point(0.8, 0.9 * sum(q[:8]) / 8), point(1.2, 1.1 * sum(q[8:]) / 8)], "step_response": [step]}]}
 json.dump(fits, open(f"{ref}/fits.json", "w"))
 assert a["points"][0]["periodic"]["anchored"]["message"] == "no --homogeneous reference", a["points"][0]["periodic"]
 PY3
 cp -r whole anchored && rm anchored/space.json
-"$bin" space --out anchored "${two[@]}" --no-plots --homogeneous reference --json > anchored.json 2> anchored.log \
+"$bin" space --out anchored "${two[@]}" --no-plots --homogeneous reference --step-reference reference --json \
+  > anchored.json 2> anchored.log \
   || { cat anchored.log; exit 1; }
 /usr/bin/python3 - anchored.json reference/fits.json <<'PY4'
 import json, sys
@@ -140,6 +143,7 @@ want = [pt["Q_s"]["value"] for pt in fits["tables"][0]["points"]]
 got = [p["anchored"]["saturated_flux_1"]["value"], p["anchored"]["saturated_flux_2"]["value"]]
 assert got == want, (got, want)
 assert p["reference"]["shear_velocity_2"]["saturation_fit"]["L_s"]["value"] == 0.05, p["reference"]
+assert p["step_reference"]["step"]["from_shear_velocity"] == 0.8, p["step_reference"]
 assert p["anchored"]["message"] != "no --homogeneous reference" and len(p["local"]) == 4, p
 st = a["points"][0]["state"]
 assert [s["shear_velocity"] for s in st["stretches"]] == [0.8, 1.2], st

@@ -2,6 +2,7 @@
 // it reads from a reproduction's fits.json, and that another model is refused, naming the key.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -24,12 +25,21 @@ nlohmann::json point(double u, double qs) {
           {"saturation_fit", {{"L_s", {{"value", 0.044}}}, {"status", "converged"}}}};
 }
 
+nlohmann::json step_point(double from, double u, double qs) {
+  nlohmann::json p = point(u, qs);
+  p["from_shear_velocity"] = from;
+  p["saturation_fit"]["L_s"]["value"] = 0.072;
+  return p;
+}
+
 void write_fits(const std::filesystem::path& folder, const std::string& config_text) {
   const nlohmann::json fits{
       {"config", config_text},
       {"tables",
        {{{"selection", "transport_base"}, {"points", {point(1.0, 0.0864), point(1.2, 0.1619)}}},
-        {{"selection", "solid_fraction"}, {"points", {point(1.0, 0.0883), point(1.2, 0.1655)}}}}}};
+        {{"selection", "solid_fraction"},
+         {"points", {point(1.0, 0.0883), point(1.2, 0.1655)}},
+         {"step_response", {step_point(1.0, 1.2, 0.1651)}}}}}};
   std::ofstream(folder / "fits.json") << fits.dump();
 }
 
@@ -45,6 +55,12 @@ TEST(HomogeneousReference, ReadsTheSelectionsQsAndTimeFitAtEachShearVelocity) {
   EXPECT_DOUBLE_EQ(r.at(1.0)->saturated_flux.upper, 0.0903);
   EXPECT_DOUBLE_EQ(r.at(1.2)->saturation_fit["L_s"]["value"].get<double>(), 0.044);
   EXPECT_EQ(r.at(1.3), nullptr);
+  // The step responses, by where they start and where they go.
+  ASSERT_NE(r.step(1.0, 1.2), nullptr);
+  EXPECT_DOUBLE_EQ(r.step(1.0, 1.2)->saturation_fit["L_s"]["value"].get<double>(), 0.072);
+  EXPECT_EQ(r.step(0.8, 1.2), nullptr);
+  EXPECT_TRUE(std::isnan(r.at(1.2)->from_shear_velocity));
+  EXPECT_TRUE(read_homogeneous_reference(dir.path(), "transport_base", config()).steps.empty());
   EXPECT_DOUBLE_EQ(read_homogeneous_reference(dir.path(), "transport_base", config()).at(1.0)->saturated_flux.value, 0.0864);
 }
 

@@ -72,7 +72,13 @@ TEST(SpaceSummary, TheWholeBoxReadingsAndTheLocalOnes) {
       {"points",
        {{{"label", "step_1.00_1.20"}, {"shear_velocity_1", 1.0}, {"shear_velocity_2", 1.2}, {"samples", 8},
          {"largest_bed_change_diameters", 0.5}, {"fits", nlohmann::json::array()},
-         {"periodic", {{"free", failed}, {"anchored", fitted}, {"local", {local}}}},
+         {"periodic",
+          {{"free", failed},
+           {"anchored", fitted},
+           {"local", {local}},
+           {"reference", {{"shear_velocity_2", {{"saturation_fit", {{"L_s", {{"value", 0.0443}}},
+                                                                    {"bootstrap", {{"low", 0.0387}, {"high", 0.05}}}}}}}}},
+           {"step_reference", {{"step", {{"saturation_fit", {{"L_s", {{"value", 0.0715}}}}}}}}}}},
          {"state",
           {{"stretches",
             {{{"shear_velocity", 1.0}, {"flux", {{"mean", 0.1266}}}, {"mass", {{"mean", 0.1781}}},
@@ -92,5 +98,7 @@ TEST(SpaceSummary, TheWholeBoxReadingsAndTheLocalOnes) {
             "  stretch u* = 1 m/s: Q = 0.1266 kg/(m s), M = 0.1781 kg/m², V = 0.7108 m/s (homogeneous: 0.0883, "
             "0.1885, 0.4683)\n"
             "  window drift (second half - first): Q -0.0004 ± 0.0003, M -0.002 ± -, V 0.01 ± 0.004\n"
+            "  time fit, launch from rest at u*_2: L_s = 44.3 mm (bootstrap [38.7, 50.0])\n"
+            "  time fit, step u*_1 -> u*_2: L_s = 71.5 mm (bootstrap [-, -])\n"
             "  local L_s, stretch 2 first_half: 610.0 mm (bootstrap [550.0, 700.0])\n");
 }
