@@ -12,6 +12,7 @@
 #include "config_file.hpp"
 #include "ensemble/parallel_session.hpp"
 #include "space/space_analysis.hpp"
+#include "space/space_report.hpp"
 #include "space/space_run.hpp"
 
 namespace {

@@ -40,11 +40,4 @@ struct StepSlabs {
 /// unfinished): the JSON written as space.json (docs/space-saturation.md).
 [[nodiscard]] nlohmann::json analyse_space(const SpaceSpec& spec, const ensemble::SweepPlan& plan, std::uint64_t seed);
 
-/// One row per step and fit, the headline numbers of space.json.
-void write_space_csv(const std::filesystem::path& file, const nlohmann::json& analysis);
-
-/// What `saltation space` prints of space.json: a line per pair, and per fit its status and
-/// L_s [mm] with the fit's and the bootstrap's interval ("-" where there is none).
-[[nodiscard]] std::string space_summary(const nlohmann::json& analysis);
-
 }  // namespace saltation::space

@@ -13,6 +13,7 @@
 #include "space/homogeneous_reference.hpp"
 #include "space/reduced_sample.hpp"
 #include "space/space_analysis.hpp"
+#include "space/space_report.hpp"
 #include "study/study_record.hpp"
 
 namespace saltation::space {

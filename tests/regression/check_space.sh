@@ -128,7 +128,8 @@ step = dict(point(1.2, 1.1 * sum(q[8:]) / 8), from_shear_velocity=0.8)
 fits = {"config": config, "tables": [{"selection": "solid_fraction",
         "points": [point(0.8, 0.9 * sum(q[:8]) / 8), point(1.2, 1.1 * sum(q[8:]) / 8)], "step_response": [step]}]}
 json.dump(fits, open(f"{ref}/fits.json", "w"))
-assert a["points"][0]["periodic"]["anchored"]["message"] == "no --homogeneous reference", a["points"][0]["periodic"]
+anchored = a["points"][0]["periodic"]["anchored"]
+assert (anchored["status"], anchored["message"]) == ("no_anchors", "no --homogeneous reference"), anchored
 PY3
 cp -r whole anchored && rm anchored/space.json
 "$bin" space --out anchored "${two[@]}" --no-plots --homogeneous reference --step-reference reference --json \

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "space/space_analysis.hpp"
+#include "space/space_report.hpp"
 
 namespace saltation::space {
 namespace {
