@@ -56,13 +56,15 @@ std::string space_summary(const nlohmann::json& a) {
     const auto& periodic = p["periodic"];
     for (const char* which : {"free", "anchored"}) {
       const auto& r = periodic[which];
+      if (r["status"] != "fitted") {
+        out += fmt::format("  whole box, {}: {}\n", which, r.value("message", r["status"].get<std::string>()));
+        continue;
+      }
       const auto& ls = r["saturation_length"];
-      out += r["status"] == "fitted"
-                 ? fmt::format("  whole box, {}: L_s = {} mm (fit [{}, {}], bootstrap [{}, {}]); Q_s = {:.4g}, {:.4g} "
-                               "kg/(m s)\n", which, mm(ls["value"]), mm(ls["fit_ci_lower"]), mm(ls["fit_ci_upper"]),
-                               mm(ls["bootstrap_lower"]), mm(ls["bootstrap_upper"]),
-                               r["saturated_flux_1"]["value"].get<double>(), r["saturated_flux_2"]["value"].get<double>())
-                 : fmt::format("  whole box, {}: {}\n", which, r["message"].get<std::string>());
+      out += fmt::format("  whole box, {}: L_s = {} mm (fit [{}, {}], bootstrap [{}, {}]); Q_s = {:.4g}, {:.4g} kg/(m s)\n",
+                         which, mm(ls["value"]), mm(ls["fit_ci_lower"]), mm(ls["fit_ci_upper"]), mm(ls["bootstrap_lower"]),
+                         mm(ls["bootstrap_upper"]), r["saturated_flux_1"]["value"].get<double>(),
+                         r["saturated_flux_2"]["value"].get<double>());
     }
     if (p.contains("state")) {
       const auto value = [](const nlohmann::json& v) { return v.is_null() ? std::string("-") : fmt::format("{:.4g}", v.get<double>()); };
